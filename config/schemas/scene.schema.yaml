@@ -1,0 +1,1 @@
+../../python/scoursph/schemas/scene.schema.yaml

@@ -1,0 +1,218 @@
+/*
+ * fluid_wcsph.c -- weakly compressible SPH for water.
+ *
+ * REF1 Monaghan (1992), Annu. Rev. Astron. Astrophys. 30:543.
+ * REF2 Morris, Fox & Zhu (1997), J. Comput. Phys. 136:214.
+ * REF3 Monaghan (1994), J. Comput. Phys. 110:399.
+ * REF4 Bui, Fukagawa, Sako & Ohno (2008), Int. J. Numer. Anal. Meth. Geomech. 32:1537.
+ *
+ * Continuity (REF1 Eq. 2.14):  d rho_i/dt = sum_j m_j v_ij . grad_i W_ij
+ * Summation + Shepard:          rho_i = sum_j m_j W_ij / sum_j (m_j / rho_j) W_ij
+ * Momentum (REF1 Eq. 3.3):      dv_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
+ *                                         + sum_j m_j (mu_i + mu_j) x_ij.grad_i W_ij v_ij
+ *                                           / (rho_i rho_j (r_ij^2 + 0.01 h^2))   (REF2 Eq. 8)
+ *                                         + g
+ * Artificial viscosity (REF1 Eq. 4.1): Pi_ij = (-alpha c0 phi_ij + beta phi_ij^2) / rho_bar_ij
+ *   for v_ij.x_ij < 0, phi_ij = h v_ij.x_ij / (r_ij^2 + 0.01 h^2).
+ * XSPH (REF1 Eq. 4.3):          dx_i/dt = v_i - eps sum_j (m_j / rho_bar_ij) v_ij W_ij
+ * Repulsive wall particles (REF3 Eq. 4.2): f = D [(r0/r)^n1 - (r0/r)^n2] x_ij / r^2, r < r0.
+ * No-slip dummy walls (REF2; REF4 Eq. 38): the viscous term sees v_ij = beta (v_i - v_wall),
+ *   beta = min(1.5, 1 + d_B/d_A); the wall takes the fluid particle's density and pressure,
+ *   plus the hydrostatic difference p_B = p_A + rho_A g.(x_B - x_A) (Adami et al. 2012,
+ *   J. Comput. Phys. 231:7057, Eq. 27, for one fluid neighbour).
+ *
+ * All loops are gathers: particle i writes only its own slots, neighbours visited in cell
+ * order, so results do not depend on the number of threads.
+ */
+#include <math.h>
+#include "sim.h"
+#include "kernel_cubic.h"
+#include "eos_tait.h"
+#include "fluid_wcsph.h"
+
+void fluid_wcsph_eos(struct sim *s)
+{
+    const long nall = s->n + s->n_ghost;
+    const double rho0 = s->par.rho0, b = s->tait_b, gam = s->par.gamma, pb = s->par.p_background;
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < nall; i++) {
+        if (s->type[i] != SPH_FLUID) continue;
+        double r = s->rho[i];
+        double p = eos_tait_pressure(r, rho0, b, gam, pb);
+        s->p[i] = p;
+        s->pr2[i] = p / (r * r);
+    }
+}
+
+/* Cell coordinates of particle i. */
+static inline void cell_xy(const struct cell_grid *g, long i, int *cx, int *cy)
+{
+    int c = g->cell_of[i];
+    *cy = c / g->nx;
+    *cx = c - *cy * g->nx;
+}
+
+static void density_one(struct sim *s, const struct kernel_cubic *k, long i)
+{
+    const struct cell_grid *g = &s->grid;
+    const double xi = s->x[i], yi = s->y[i], supp2 = s->support * s->support;
+    double num = 0.0, den = 0.0;
+    int cx, cy;
+    cell_xy(g, i, &cx, &cy);
+    for (int dy = -1; dy <= 1; dy++) {
+        long b, e;
+        neighbour_cells_row(g, cx, cy, dy, &b, &e);
+        for (long kk = b; kk < e; kk++) {
+            long j = g->list[kk];
+            double ddx = xi - s->x[j], ddy = yi - s->y[j], r2 = ddx * ddx + ddy * ddy;
+            if (r2 >= supp2 || s->type[j] == SPH_WALL_REPULSIVE) continue;
+            double w = kernel_cubic_w(k, sqrt(r2) * k->inv_h) * s->mass[j];
+            num += w;
+            den += w / s->rho[j];
+        }
+    }
+    s->ax[i] = num / den; /* stash in ax (overwritten by the rates): rho is still being read */
+}
+
+void fluid_wcsph_density_summation(struct sim *s)
+{
+    struct kernel_cubic k;
+    kernel_cubic_init(&k, s->par.h, s->par.dim);
+    const long n = s->n;
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; i++)
+        if (s->type[i] == SPH_FLUID) density_one(s, &k, i);
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; i++)
+        if (s->type[i] == SPH_FLUID) s->rho[i] = s->ax[i];
+}
+
+/* Constants of the rate loop, derived once per call. */
+struct rate_ctx {
+    struct kernel_cubic k;
+    double supp2, h, eta2;      /* eta2 = 0.01 h^2 */
+    double alpha_c0, beta_av;   /* artificial viscosity */
+    int av_on, visc_on, xsph_on, cont_on;
+    double nu, gx, gy;
+    double rep_d, rep_r0;
+    int rep_n1, rep_n2;
+};
+
+static inline double ipow(double a, int n)
+{
+    double r = 1.0;
+    for (int k = 0; k < n; k++) r *= a;
+    return r;
+}
+
+/* Monaghan (1994) repulsive force per unit mass on i from boundary particle j, REF3 Eq. 4.2. */
+static inline void repulsive_pair(const struct rate_ctx *c, double dx, double dy, double r2,
+                                  double *axi, double *ayi)
+{
+    double r = sqrt(r2);
+    if (r >= c->rep_r0) return;
+    double q = c->rep_r0 / r;
+    double f = c->rep_d * (ipow(q, c->rep_n1) - ipow(q, c->rep_n2)) / r2;
+    *axi += f * dx;
+    *ayi += f * dy;
+}
+
+/* Accumulated rates of one particle. */
+struct rate_acc { double ax, ay, drho, xsx, xsy; };
+
+/* Pair terms between fluid i and neighbour j (fluid or dummy wall); see the file header. */
+static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, long i, long j,
+                              double dx, double dy, double r2, struct rate_acc *acc)
+{
+    const double rhoi = s->rho[i], mj = s->mass[j];
+    const double r = sqrt(r2), q = r * c->k.inv_h;
+    const double fw = kernel_cubic_dwdr(&c->k, q) / r; /* grad_i W_ij = fw x_ij */
+    double rhoj, pr2i = s->pr2[i], pr2j, beta = 1.0;
+    if (s->type[j] == SPH_FLUID) {
+        rhoj = s->rho[j];
+        pr2j = s->pr2[j];
+    } else { /* dummy wall: takes the fluid's density and pressure (+ hydrostatic part) */
+        double pj = s->p[i] - rhoi * (c->gx * dx + c->gy * dy);
+        rhoj = rhoi;
+        /* a wall pushes but never pulls: tension at a free-surface front would suck the
+         * fluid through the wall, so both pressures of the pair are clipped at zero */
+        pr2i = fmax(pr2i, 0.0);
+        pr2j = fmax(pj, 0.0) / (rhoi * rhoi);
+        double da = dx * s->wall_nx[j] + dy * s->wall_ny[j] - s->wall_d[j];
+        beta = da > 0.0 ? fmin(1.5, 1.0 + s->wall_d[j] / da) : 1.5; /* Eq. 38, REF4 */
+    }
+    const double vijx = s->vx[i] - s->vx[j], vijy = s->vy[i] - s->vy[j];
+    const double vdotr = vijx * dx + vijy * dy;
+    if (c->cont_on) acc->drho += mj * vdotr * fw;
+    double f = pr2i + pr2j;
+    if (c->av_on && vdotr < 0.0) {
+        double phi = c->h * vdotr / (r2 + c->eta2);
+        f += (-c->alpha_c0 * phi + c->beta_av * phi * phi) / (0.5 * (rhoi + rhoj));
+    }
+    acc->ax -= mj * f * fw * dx;
+    acc->ay -= mj * f * fw * dy;
+    if (c->visc_on) { /* mu = rho nu, REF2 Eq. 8 */
+        double v = mj * c->nu * (rhoi + rhoj) / (rhoi * rhoj) * r2 * fw / (r2 + c->eta2) * beta;
+        acc->ax += v * vijx;
+        acc->ay += v * vijy;
+    }
+    if (c->xsph_on && s->type[j] == SPH_FLUID) {
+        double w = kernel_cubic_w(&c->k, q) * mj / (0.5 * (rhoi + rhoj));
+        acc->xsx -= w * vijx;
+        acc->xsy -= w * vijy;
+    }
+}
+
+static void rates_one(struct sim *s, const struct rate_ctx *c, long i)
+{
+    const struct cell_grid *g = &s->grid;
+    const double xi = s->x[i], yi = s->y[i];
+    struct rate_acc acc = { 0, 0, 0, 0, 0 };
+    int cx, cy;
+    cell_xy(g, i, &cx, &cy);
+    for (int dy = -1; dy <= 1; dy++) {
+        long b, e;
+        neighbour_cells_row(g, cx, cy, dy, &b, &e);
+        for (long kk = b; kk < e; kk++) {
+            long j = g->list[kk];
+            double ddx = xi - s->x[j], ddy = yi - s->y[j], r2 = ddx * ddx + ddy * ddy;
+            if (r2 >= c->supp2 || j == i || r2 == 0.0) continue;
+            if (s->type[j] == SPH_WALL_REPULSIVE) repulsive_pair(c, ddx, ddy, r2, &acc.ax, &acc.ay);
+            else fluid_pair(s, c, i, j, ddx, ddy, r2, &acc);
+        }
+    }
+    s->ax[i] = acc.ax + c->gx;
+    s->ay[i] = acc.ay + c->gy;
+    if (c->cont_on) s->drho[i] = acc.drho;
+    if (c->xsph_on) {
+        s->xsx[i] = s->par.xsph_eps * acc.xsx;
+        s->xsy[i] = s->par.xsph_eps * acc.xsy;
+    }
+}
+
+void fluid_wcsph_rates(struct sim *s)
+{
+    const struct sph_params *p = &s->par;
+    struct rate_ctx c;
+    kernel_cubic_init(&c.k, p->h, p->dim);
+    c.supp2 = s->support * s->support;
+    c.h = p->h;
+    c.eta2 = 0.01 * p->h * p->h;
+    c.alpha_c0 = p->av_alpha * p->c0;
+    c.beta_av = p->av_beta;
+    c.av_on = p->av_alpha > 0.0 || p->av_beta > 0.0;
+    c.visc_on = p->nu > 0.0;
+    c.xsph_on = p->xsph_eps > 0.0;
+    c.cont_on = p->density_mode == SPH_DENSITY_CONTINUITY;
+    c.nu = p->nu;
+    c.gx = p->gravity[0];
+    c.gy = p->gravity[1];
+    c.rep_d = p->repulsive_d;
+    c.rep_r0 = p->repulsive_r0;
+    c.rep_n1 = p->repulsive_n1;
+    c.rep_n2 = p->repulsive_n2;
+    const long n = s->n;
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; i++)
+        if (s->type[i] == SPH_FLUID) rates_one(s, &c, i);
+}

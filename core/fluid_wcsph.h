@@ -1,0 +1,18 @@
+/*
+ * fluid_wcsph.h -- rates of weakly compressible water: density, momentum, XSPH.
+ */
+#ifndef SCOURSPH_FLUID_WCSPH_H
+#define SCOURSPH_FLUID_WCSPH_H
+
+struct sim;
+
+/* Pressure and p/rho^2 from the Tait equation for every fluid particle and ghost. */
+void fluid_wcsph_eos(struct sim *s);
+
+/* Shepard-normalised summation density for the real fluid particles. */
+void fluid_wcsph_density_summation(struct sim *s);
+
+/* Acceleration, density rate (continuity mode) and XSPH correction of the real fluid. */
+void fluid_wcsph_rates(struct sim *s);
+
+#endif

@@ -1,0 +1,254 @@
+/*
+ * integrator_leapfrog.c -- kick-drift-kick leapfrog (velocity Verlet form): density and
+ * velocity at half steps, positions at full steps, one rate evaluation per step.
+ *
+ *   v^{n+1/2}   = v^n + dt/2 a^n,          rho^{n+1/2} = rho^n + dt/2 (d rho/dt)^n
+ *   x^{n+1}     = x^n + dt (v^{n+1/2} + dv_XSPH^n)
+ *   a^{n+1}, (d rho/dt)^{n+1} evaluated at x^{n+1} with the predicted v, rho of step n+1
+ *   v^{n+1}     = v^{n+1/2} + dt/2 a^{n+1}, and the same for rho.
+ *
+ * Time step (Monaghan 1992; Morris et al. 1997 Eq. 15), cfl a multiplier:
+ *   dt = cfl min(0.25 h / c0, 0.25 sqrt(h / max|a|), 0.125 h^2 / nu).
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+#include "sim.h"
+#include "boundary_ghosts.h"
+#include "fluid_wcsph.h"
+
+/* Evaluate rates at the current (predicted) state: ghosts, cells, density, pressure, forces. */
+static int evaluate_rates(struct sim *s)
+{
+    int rc = boundary_ghosts_build(s);
+    if (rc) return rc;
+    long bad = -1;
+    rc = neighbour_cells_build(&s->grid, s->x, s->y, s->n + s->n_ghost, &bad);
+    if (rc == -2) return sim_error(s, SPH_ENOMEM, "evaluate_rates: out of memory for the cell list");
+    if (rc) {
+        long b = bad < s->n ? bad : s->ghost_src[bad - s->n];
+        return sim_error(s, SPH_EUNSTABLE,
+                         "evaluate_rates: particle id %d (type %d) at (%g, %g) is outside the search grid "
+                         "at t = %g s, step %ld", s->id[b], s->type[b], s->x[b], s->y[b], s->t, s->step);
+    }
+    if (s->par.density_mode == SPH_DENSITY_SUMMATION) {
+        fluid_wcsph_density_summation(s);
+        boundary_ghosts_sync(s);
+    }
+    fluid_wcsph_eos(s); /* ghosts carry their source's density, so their pressure matches */
+    fluid_wcsph_rates(s);
+    return 0;
+}
+
+static double stability_limit(const struct sim *s, double amax, double *lim)
+{
+    const struct sph_params *p = &s->par;
+    lim[0] = 0.25 * p->h / p->c0;
+    lim[1] = amax > 0.0 ? 0.25 * sqrt(p->h / amax) : INFINITY;
+    lim[2] = p->nu > 0.0 ? 0.125 * p->h * p->h / p->nu : INFINITY;
+    return p->cfl * fmin(lim[0], fmin(lim[1], lim[2]));
+}
+
+double sph_dt_limit(struct sim *s)
+{
+    double lim[3];
+    return stability_limit(s, s->max_accel, lim);
+}
+
+/* Physically sort the real particles by cell, for cache locality. */
+static int reorder(struct sim *s)
+{
+    long bad = -1;
+    int rc = neighbour_cells_build(&s->grid, s->x, s->y, s->n, &bad);
+    if (rc == -1)
+        return sim_error(s, SPH_EUNSTABLE, "reorder: particle id %d at (%g, %g) is outside the search grid",
+                         s->id[bad], s->x[bad], s->y[bad]);
+    if (rc) return sim_error(s, SPH_ENOMEM, "reorder: out of memory");
+    return sim_permute(s, s->grid.list);
+}
+
+/* Second kick and the state checks: NaN, density runaway; max speed and acceleration. */
+static int kick_and_check(struct sim *s, double half)
+{
+    const long n = s->n;
+    const int cont = s->par.density_mode == SPH_DENSITY_CONTINUITY;
+    const double inv_rho0 = 1.0 / s->par.rho0;
+    double rho_err = 0.0, v2max = 0.0, a2max = 0.0;
+    long nonfinite = 0;
+#pragma omp parallel for schedule(static) reduction(max : rho_err, v2max, a2max) reduction(+ : nonfinite)
+    for (long i = 0; i < n; i++) {
+        if (s->type[i] != SPH_FLUID) continue;
+        if (half > 0.0) {
+            s->vx[i] = s->vxh[i] + half * s->ax[i];
+            s->vy[i] = s->vyh[i] + half * s->ay[i];
+            if (cont) s->rho[i] = s->rhoh[i] + half * s->drho[i];
+        }
+        double e = fabs(s->rho[i] * inv_rho0 - 1.0);
+        double v2 = s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i];
+        double a2 = s->ax[i] * s->ax[i] + s->ay[i] * s->ay[i];
+        if (!isfinite(e) || !isfinite(v2) || !isfinite(a2)) nonfinite++;
+        else {
+            if (e > rho_err) rho_err = e;
+            if (v2 > v2max) v2max = v2;
+            if (a2 > a2max) a2max = a2;
+        }
+    }
+    s->max_rho_err = rho_err;
+    s->max_speed = sqrt(v2max);
+    s->max_accel = sqrt(a2max);
+    if (nonfinite)
+        return sim_error(s, SPH_EUNSTABLE, "unstable: %ld fluid particles have NaN/Inf state at t = %g s, step %ld",
+                         nonfinite, s->t, s->step);
+    if (rho_err > s->par.max_density_error)
+        return sim_error(s, SPH_EUNSTABLE,
+                         "unstable: max |rho/rho0 - 1| = %.4g exceeds max_density_error = %.4g at t = %g s, step %ld",
+                         rho_err, s->par.max_density_error, s->t, s->step);
+    return 0;
+}
+
+/* First kick, drift (with XSPH), periodic wrap, domain check, prediction of v and rho. */
+static int kick_drift(struct sim *s, double dt)
+{
+    const long n = s->n;
+    const double half = 0.5 * dt;
+    const int cont = s->par.density_mode == SPH_DENSITY_CONTINUITY, xsph = s->xsx != NULL;
+    const double *lo = s->par.domain_lo, *hi = s->par.domain_hi;
+    const int per_x = s->par.side_lo[0] == SPH_SIDE_PERIODIC, per_y = s->par.side_lo[1] == SPH_SIDE_PERIODIC;
+    const double tol = 0.5 * s->par.dx; /* the first wall layer sits dx/2 beyond the domain */
+    long first_out = -1;
+#pragma omp parallel for schedule(static) reduction(max : first_out)
+    for (long i = 0; i < n; i++) {
+        if (s->type[i] != SPH_FLUID) continue;
+        double vhx = s->vx[i] + half * s->ax[i], vhy = s->vy[i] + half * s->ay[i];
+        s->vxh[i] = vhx;
+        s->vyh[i] = vhy;
+        double x = s->x[i] + dt * (vhx + (xsph ? s->xsx[i] : 0.0));
+        double y = s->y[i] + dt * (vhy + (xsph ? s->xsy[i] : 0.0));
+        if (per_x) { if (x >= hi[0]) x -= hi[0] - lo[0]; else if (x < lo[0]) x += hi[0] - lo[0]; }
+        if (per_y) { if (y >= hi[1]) y -= hi[1] - lo[1]; else if (y < lo[1]) y += hi[1] - lo[1]; }
+        s->x[i] = x;
+        s->y[i] = y;
+        if (!(x >= lo[0] - tol && x <= hi[0] + tol && y >= lo[1] - tol && y <= hi[1] + tol) && i > first_out)
+            first_out = i;
+        /* predicted full-step values for the rate evaluation */
+        s->vx[i] = vhx + half * s->ax[i];
+        s->vy[i] = vhy + half * s->ay[i];
+        if (cont) {
+            s->rhoh[i] = s->rho[i] + half * s->drho[i];
+            s->rho[i] = s->rhoh[i] + half * s->drho[i];
+        }
+    }
+    if (first_out >= 0) {
+        long i = first_out;
+        return sim_error(s, SPH_EUNSTABLE,
+                         "unstable: fluid particle id %d left the domain at (%g, %g), v = (%g, %g) at t = %g s, step %ld",
+                         s->id[i], s->x[i], s->y[i], s->vx[i], s->vy[i], s->t + dt, s->step + 1);
+    }
+    return 0;
+}
+
+static int check_particles(struct sim *s)
+{
+    const char *fn = "sph_prepare";
+    s->n_fluid = 0;
+    s->has_walls = s->has_repulsive = 0;
+    for (long i = 0; i < s->n; i++) {
+        int t = s->type[i];
+        if (t != SPH_FLUID && t != SPH_WALL && t != SPH_WALL_REPULSIVE)
+            return sim_error(s, SPH_EINVAL, "%s: particle %ld has unknown type %d", fn, i, t);
+        if (!(s->mass[i] > 0) || !(s->rho[i] > 0) || !isfinite(s->x[i]) || !isfinite(s->y[i]))
+            return sim_error(s, SPH_EINVAL, "%s: particle %ld has mass %g, rho %g at (%g, %g)", fn, i,
+                             s->mass[i], s->rho[i], s->x[i], s->y[i]);
+        if (t == SPH_FLUID) {
+            s->n_fluid++;
+            for (int a = 0; a < 2; a++) {
+                double c = a ? s->y[i] : s->x[i];
+                if (c < s->par.domain_lo[a] || c > s->par.domain_hi[a])
+                    return sim_error(s, SPH_EINVAL, "%s: fluid particle %ld at (%g, %g) is outside the domain",
+                                     fn, i, s->x[i], s->y[i]);
+            }
+        }
+        if (t == SPH_WALL) s->has_walls = 1;
+        if (t == SPH_WALL_REPULSIVE) s->has_repulsive = 1;
+    }
+    if (s->has_walls && !s->with_wall_normals)
+        return sim_error(s, SPH_EINVAL, "%s: dummy wall particles need wall normals (allocate with them)", fn);
+    return 0;
+}
+
+/* Search grid: the domain and every particle, padded by two kernel supports for ghosts. */
+static int init_grid(struct sim *s)
+{
+    double lo[2] = { s->par.domain_lo[0], s->par.domain_lo[1] };
+    double hi[2] = { s->par.domain_hi[0], s->par.domain_hi[1] };
+    for (long i = 0; i < s->n; i++) {
+        lo[0] = fmin(lo[0], s->x[i]); hi[0] = fmax(hi[0], s->x[i]);
+        lo[1] = fmin(lo[1], s->y[i]); hi[1] = fmax(hi[1], s->y[i]);
+    }
+    double pad = 2.0 * s->support;
+    for (int a = 0; a < 2; a++) { lo[a] -= pad; hi[a] += pad; }
+    if (neighbour_cells_init(&s->grid, lo, hi, s->support))
+        return sim_error(s, SPH_ENOMEM, "sph_prepare: out of memory for the search grid");
+    return 0;
+}
+
+int sph_prepare(struct sim *s)
+{
+    if (!s->configured || s->n <= 0) return sim_error(s, SPH_ESTATE, "sph_prepare: configure and allocate first");
+    int rc = check_particles(s);
+    if (!rc) rc = init_grid(s);
+    if (!rc) rc = reorder(s);
+    if (!rc) rc = evaluate_rates(s);
+    if (!rc) rc = kick_and_check(s, 0.0);
+    if (rc) return rc;
+    double lim[3];
+    double dt = stability_limit(s, s->max_accel, lim);
+    if (s->par.dt_fixed > 0.0 && s->par.dt_fixed > dt)
+        return sim_error(s, SPH_EINVAL,
+                         "sph_prepare: dt_fixed = %g s exceeds the stability limit %g s (cfl %g x min of "
+                         "sound 0.25 h/c0 = %g, force 0.25 sqrt(h/|a|) = %g, viscous 0.125 h^2/nu = %g)",
+                         s->par.dt_fixed, dt, s->par.cfl, lim[0], lim[1], lim[2]);
+    s->dt = s->par.dt_fixed > 0.0 ? s->par.dt_fixed : dt;
+    s->prepared = 1;
+    return 0;
+}
+
+static int one_step(struct sim *s, double dt)
+{
+    int rc = kick_drift(s, dt);
+    if (rc) return rc;
+    s->t += dt;
+    s->step++;
+    s->dt_prev = dt;
+    if (s->step % s->par.reorder_every == 0 && (rc = reorder(s))) return rc;
+    if ((rc = evaluate_rates(s))) return rc;
+    if ((rc = kick_and_check(s, 0.5 * dt))) return rc;
+    s->dt = s->par.dt_fixed > 0.0 ? s->par.dt_fixed : sph_dt_limit(s);
+    return 0;
+}
+
+int sph_step(struct sim *s, long nsteps)
+{
+    if (!s->prepared) return sim_error(s, SPH_ESTATE, "sph_step: call sph_prepare first");
+    for (long k = 0; k < nsteps; k++) {
+        int rc = one_step(s, s->dt);
+        if (rc) return rc;
+    }
+    return 0;
+}
+
+int sph_advance_to(struct sim *s, double t_target, long max_steps)
+{
+    if (!s->prepared) return sim_error(s, SPH_ESTATE, "sph_advance_to: call sph_prepare first");
+    long k = 0;
+    while (s->t < t_target && (max_steps <= 0 || k < max_steps)) {
+        double dt = s->dt;
+        double left = t_target - s->t;
+        if (left <= dt * (1.0 + 1e-9)) dt = left; /* land on the target time */
+        else if (left < 2.0 * dt) dt = 0.5 * left; /* avoid a sliver of a last step */
+        int rc = one_step(s, dt);
+        if (rc) return rc;
+        k++;
+    }
+    return 0;
+}

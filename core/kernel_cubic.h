@@ -1,0 +1,49 @@
+/*
+ * kernel_cubic.h -- cubic B-spline (M4) smoothing kernel, Monaghan & Lattanzio (1985).
+ *
+ *   W(q, h) = a_d (2/3 - q^2 + q^3/2)   0 <= q < 1
+ *           = a_d (2 - q)^3 / 6         1 <= q < 2
+ *           = 0                         q >= 2,        q = r / h
+ *
+ *   a_d = 15 / (7 pi h^2) in 2D, 3 / (2 pi h^3) in 3D, so that int W dV = 1.
+ *   (One source prints 1.5 in place of 2/3; that kernel does not integrate to 1.)
+ *
+ * Gradient: grad_i W_ij = (dW/dr) x_ij / r_ij with dW/dr = (a_d / h) w'(q),
+ *   w'(q) = -2q + 3q^2/2 (q < 1), -(2 - q)^2 / 2 (1 <= q < 2).
+ * Units: h [m]; W [m^-d]; dW/dr [m^-(d+1)].
+ */
+#ifndef SCOURSPH_KERNEL_CUBIC_H
+#define SCOURSPH_KERNEL_CUBIC_H
+
+#define KERNEL_CUBIC_PI 3.14159265358979323846
+
+struct kernel_cubic {
+    double h, inv_h;
+    double a_d;       /* normalisation a_d [m^-d] */
+    double grad_c;    /* a_d / h [m^-(d+1)] */
+};
+
+/* Set constants for smoothing length h [m] in dimension dim (2 or 3). Returns 0 or -1. */
+int kernel_cubic_init(struct kernel_cubic *k, double h, int dim);
+
+/* W(q) [m^-d] */
+static inline double kernel_cubic_w(const struct kernel_cubic *k, double q)
+{
+    if (q < 1.0) return k->a_d * (2.0 / 3.0 - q * q + 0.5 * q * q * q);
+    if (q < 2.0) { double t = 2.0 - q; return k->a_d * t * t * t / 6.0; }
+    return 0.0;
+}
+
+/* dW/dr [m^-(d+1)] at q = r/h */
+static inline double kernel_cubic_dwdr(const struct kernel_cubic *k, double q)
+{
+    if (q < 1.0) return k->grad_c * q * (-2.0 + 1.5 * q);
+    if (q < 2.0) { double t = 2.0 - q; return -0.5 * k->grad_c * t * t; }
+    return 0.0;
+}
+
+/* Public wrappers (exercised by the unit tests through the C self-test). */
+double sph_kernel_w(double r, double h, int dim);
+double sph_kernel_dwdr(double r, double h, int dim);
+
+#endif

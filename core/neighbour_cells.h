@@ -1,0 +1,44 @@
+/*
+ * neighbour_cells.h -- cell-linked list on a uniform grid whose cell size is the kernel
+ * support 2h, built by a stable counting sort of particle indices (O(N)).
+ *
+ * Cells are numbered row-major (c = cy * nx + cx), so the three cells (cx-1..cx+1, cy+dy)
+ * of a neighbour row are one contiguous range of `list`: a gather loop visits each
+ * neighbour row as one run of indices, always in the same order.
+ */
+#ifndef SCOURSPH_NEIGHBOUR_CELLS_H
+#define SCOURSPH_NEIGHBOUR_CELLS_H
+
+struct cell_grid {
+    double lo[2];     /* lower corner [m] */
+    double size;      /* cell edge [m] */
+    double inv_size;
+    int nx, ny;       /* cells per axis */
+    long ncell;
+    long *start;      /* ncell + 1 offsets into list */
+    long *list;       /* particle indices grouped by cell, ascending within a cell */
+    int *cell_of;     /* cell of each particle */
+    long cap;         /* capacity of list / cell_of */
+};
+
+/* Lay out a grid covering [lo, hi] with cells of edge `size`. Returns 0 or -2 (memory). */
+int neighbour_cells_init(struct cell_grid *g, const double lo[2], const double hi[2], double size);
+void neighbour_cells_free(struct cell_grid *g);
+
+/* Bin particles 0..n-1. Returns 0, or -1 with *bad set to the first particle outside the
+ * grid, or -2 when memory runs out. */
+int neighbour_cells_build(struct cell_grid *g, const double *x, const double *y, long n, long *bad);
+
+/* Range [*b, *e) of `list` holding the cells of row cy + dy around column cx. */
+static inline void neighbour_cells_row(const struct cell_grid *g, int cx, int cy, int dy,
+                                       long *b, long *e)
+{
+    int r = cy + dy;
+    if (r < 0 || r >= g->ny) { *b = *e = 0; return; }
+    int c0 = cx > 0 ? cx - 1 : 0;
+    int c1 = cx < g->nx - 1 ? cx + 1 : g->nx - 1;
+    *b = g->start[(long)r * g->nx + c0];
+    *e = g->start[(long)r * g->nx + c1 + 1];
+}
+
+#endif

@@ -1,0 +1,350 @@
+/*
+ * output_hdf5.c -- one HDF5 file per run, written as PATH.part and renamed to PATH on close.
+ *
+ * Layout:
+ *   /                      attributes: source, config (resolved YAML), every sph_params entry
+ *   /frames/000000 ...     one group per output frame, attributes time [s] and step;
+ *                          datasets x y vx vy rho p type id over the real particles
+ *   /diagnostics/<name>    one extendible 1-D dataset per diagnostic, a row per frame
+ * Each dataset carries `units` (UDUNITS) and `long_name`.  After every frame the file is
+ * flushed and the XDMF sidecar (PATH with .xdmf) is rewritten atomically, so a run that is
+ * killed keeps every finished frame readable.
+ */
+#include <hdf5.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include "sim.h"
+#include "fluid_wcsph.h"
+#include "output_hdf5.h"
+
+/* Every output field, declared once. */
+struct out_field { const char *name; const char *units; const char *long_name; int is_int; };
+static const struct out_field frame_fields[] = {
+    { "x", "m", "x position", 0 },
+    { "y", "m", "y position", 0 },
+    { "vx", "m s-1", "x velocity", 0 },
+    { "vy", "m s-1", "y velocity", 0 },
+    { "rho", "kg m-3", "density", 0 },
+    { "p", "Pa", "pressure", 0 },
+    { "type", "1", "particle kind (0 fluid, 1 no-slip wall, 2 repulsive wall)", 1 },
+    { "id", "1", "particle id", 1 },
+};
+#define N_FRAME_FIELDS (sizeof frame_fields / sizeof frame_fields[0])
+
+static const struct out_field diag_fields[] = {
+    { "time", "s", "simulated time", 0 },
+    { "step", "1", "time step count", 1 },
+    { "dt", "s", "time step", 0 },
+    { "ekin", "J m-1", "kinetic energy of the fluid per unit depth", 0 },
+    { "max_rho_err", "1", "maximum relative density deviation", 0 },
+    { "max_speed", "m s-1", "maximum fluid speed", 0 },
+    { "n_particles", "1", "number of particles", 1 },
+};
+#define N_DIAG (sizeof diag_fields / sizeof diag_fields[0])
+
+struct sph_output {
+    hid_t file;
+    char path[1024], part[1040], xdmf[1040], h5name[1024];
+    long nframes, cap;
+    double *times;
+    long *counts;
+    hid_t diag[N_DIAG];
+    int wanted[N_FRAME_FIELDS];
+};
+
+/* Mark the requested fields; x, y, type, id are always written. Returns the unknown one. */
+static const char *select_fields(struct sph_output *o, const char *fields)
+{
+    static char bad[64];
+    for (size_t q = 0; q < N_FRAME_FIELDS; q++) {
+        const char *nm = frame_fields[q].name;
+        o->wanted[q] = !fields || !*fields || !strcmp(nm, "x") || !strcmp(nm, "y") || !strcmp(nm, "type") ||
+                       !strcmp(nm, "id");
+    }
+    if (!fields) return NULL;
+    const char *c = fields;
+    while (*c) {
+        while (*c == ' ' || *c == ',') c++;
+        size_t len = strcspn(c, " ,");
+        if (!len) break;
+        size_t q = 0;
+        for (; q < N_FRAME_FIELDS; q++)
+            if (strlen(frame_fields[q].name) == len && !strncmp(frame_fields[q].name, c, len)) break;
+        if (q == N_FRAME_FIELDS) {
+            snprintf(bad, sizeof bad, "%.*s", (int)(len < 60 ? len : 60), c);
+            return bad;
+        }
+        o->wanted[q] = 1;
+        c += len;
+    }
+    return NULL;
+}
+
+static int write_str_attr(hid_t loc, const char *name, const char *value)
+{
+    hid_t t = H5Tcopy(H5T_C_S1);
+    H5Tset_size(t, strlen(value) + 1);
+    H5Tset_cset(t, H5T_CSET_UTF8);
+    hid_t sp = H5Screate(H5S_SCALAR);
+    hid_t a = H5Acreate2(loc, name, t, sp, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t st = a < 0 ? -1 : H5Awrite(a, t, value);
+    if (a >= 0) H5Aclose(a);
+    H5Sclose(sp);
+    H5Tclose(t);
+    return st < 0 ? -1 : 0;
+}
+
+static int write_num_attr(hid_t loc, const char *name, hid_t type, const void *v, hsize_t n)
+{
+    hid_t sp = n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, NULL);
+    hid_t a = H5Acreate2(loc, name, type, sp, H5P_DEFAULT, H5P_DEFAULT);
+    herr_t st = a < 0 ? -1 : H5Awrite(a, type, v);
+    if (a >= 0) H5Aclose(a);
+    H5Sclose(sp);
+    return st < 0 ? -1 : 0;
+}
+
+static int label(hid_t ds, const struct out_field *f)
+{
+    return write_str_attr(ds, "units", f->units) | write_str_attr(ds, "long_name", f->long_name);
+}
+
+static int write_params(hid_t file, const struct sph_params *p)
+{
+    int rc = 0;
+    hid_t D = H5T_NATIVE_DOUBLE, I = H5T_NATIVE_INT;
+    rc |= write_num_attr(file, "dim", I, &p->dim, 1);
+    rc |= write_num_attr(file, "dx", D, &p->dx, 1);
+    rc |= write_num_attr(file, "h", D, &p->h, 1);
+    rc |= write_num_attr(file, "rho0", D, &p->rho0, 1);
+    rc |= write_num_attr(file, "c0", D, &p->c0, 1);
+    rc |= write_num_attr(file, "gamma", D, &p->gamma, 1);
+    rc |= write_num_attr(file, "p_background", D, &p->p_background, 1);
+    rc |= write_num_attr(file, "nu", D, &p->nu, 1);
+    rc |= write_num_attr(file, "av_alpha", D, &p->av_alpha, 1);
+    rc |= write_num_attr(file, "av_beta", D, &p->av_beta, 1);
+    rc |= write_num_attr(file, "xsph_eps", D, &p->xsph_eps, 1);
+    rc |= write_num_attr(file, "gravity", D, p->gravity, 3);
+    rc |= write_num_attr(file, "density_mode", I, &p->density_mode, 1);
+    rc |= write_num_attr(file, "cfl", D, &p->cfl, 1);
+    rc |= write_num_attr(file, "dt_fixed", D, &p->dt_fixed, 1);
+    rc |= write_num_attr(file, "domain_lo", D, p->domain_lo, 3);
+    rc |= write_num_attr(file, "domain_hi", D, p->domain_hi, 3);
+    rc |= write_num_attr(file, "side_lo", I, p->side_lo, 3);
+    rc |= write_num_attr(file, "side_hi", I, p->side_hi, 3);
+    rc |= write_num_attr(file, "max_density_error", D, &p->max_density_error, 1);
+    return rc;
+}
+
+static hid_t make_diag(hid_t grp, const struct out_field *f)
+{
+    hsize_t dim = 0, maxdim = H5S_UNLIMITED, chunk = 256;
+    hid_t sp = H5Screate_simple(1, &dim, &maxdim);
+    hid_t pl = H5Pcreate(H5P_DATASET_CREATE);
+    H5Pset_chunk(pl, 1, &chunk);
+    hid_t ds = H5Dcreate2(grp, f->name, f->is_int ? H5T_NATIVE_LONG : H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, pl,
+                          H5P_DEFAULT);
+    H5Pclose(pl);
+    H5Sclose(sp);
+    if (ds >= 0) label(ds, f);
+    return ds;
+}
+
+static void free_output(struct sph_output *o)
+{
+    if (!o) return;
+    for (size_t k = 0; k < N_DIAG; k++)
+        if (o->diag[k] > 0) H5Dclose(o->diag[k]);
+    if (o->file > 0) H5Fclose(o->file);
+    free(o->times);
+    free(o->counts);
+    free(o);
+}
+
+int sph_output_open(struct sim *s, const char *path, const char *config_yaml, const char *fields)
+{
+    const char *fn = "sph_output_open";
+    if (!s->prepared) return sim_error(s, SPH_ESTATE, "%s: call sph_prepare first", fn);
+    if (s->out) return sim_error(s, SPH_ESTATE, "%s: an output is already open", fn);
+    if (!path || strlen(path) == 0 || strlen(path) > 1000)
+        return sim_error(s, SPH_EINVAL, "%s: output path is empty or longer than 1000 characters", fn);
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    struct sph_output *o = calloc(1, sizeof *o);
+    if (!o) return sim_error(s, SPH_ENOMEM, "%s: out of memory", fn);
+    const char *bad = select_fields(o, fields);
+    if (bad) {
+        free(o);
+        return sim_error(s, SPH_EINVAL, "%s: unknown output field '%s'", fn, bad);
+    }
+    snprintf(o->path, sizeof o->path, "%s", path);
+    snprintf(o->part, sizeof o->part, "%s.part", path);
+    snprintf(o->xdmf, sizeof o->xdmf, "%s", path);
+    char *dot = strrchr(o->xdmf, '.'), *slash = strrchr(o->xdmf, '/');
+    if (dot && (!slash || dot > slash)) *dot = '\0';
+    strcat(o->xdmf, ".xdmf");
+    snprintf(o->h5name, sizeof o->h5name, "%s", slash ? strrchr(path, '/') + 1 : path);
+    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+    o->file = H5Fcreate(o->part, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    H5Pclose(fapl);
+    if (o->file < 0) {
+        free_output(o);
+        return sim_error(s, SPH_EIO, "%s: cannot create '%s.part'", fn, path);
+    }
+    int rc = write_str_attr(o->file, "source", "scoursph SPH engine");
+    rc |= write_str_attr(o->file, "config", config_yaml ? config_yaml : "");
+    rc |= write_params(o->file, &s->par);
+    hid_t g = H5Gcreate2(o->file, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t d = H5Gcreate2(o->file, "diagnostics", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    for (size_t k = 0; k < N_DIAG && d >= 0; k++) {
+        o->diag[k] = make_diag(d, &diag_fields[k]);
+        if (o->diag[k] < 0) rc = -1;
+    }
+    if (g >= 0) H5Gclose(g);
+    if (d >= 0) H5Gclose(d);
+    if (rc || g < 0 || d < 0) {
+        remove(o->part);
+        free_output(o);
+        return sim_error(s, SPH_EIO, "%s: cannot write the header of '%s.part'", fn, path);
+    }
+    s->out = o;
+    return 0;
+}
+
+static int write_dataset(hid_t grp, const struct out_field *f, const void *data, hsize_t n)
+{
+    hid_t sp = H5Screate_simple(1, &n, NULL);
+    hid_t t = f->is_int ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
+    hid_t ds = H5Dcreate2(grp, f->name, t, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    int rc = ds < 0 ? -1 : 0;
+    if (!rc && n > 0 && H5Dwrite(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) rc = -1;
+    if (!rc) rc = label(ds, f);
+    if (ds >= 0) H5Dclose(ds);
+    H5Sclose(sp);
+    return rc;
+}
+
+static int append_diag(hid_t ds, const struct out_field *f, long row, double v)
+{
+    hsize_t newsize = (hsize_t)row + 1, start = (hsize_t)row, one = 1;
+    if (H5Dset_extent(ds, &newsize) < 0) return -1;
+    hid_t fs = H5Dget_space(ds);
+    H5Sselect_hyperslab(fs, H5S_SELECT_SET, &start, NULL, &one, NULL);
+    hid_t ms = H5Screate_simple(1, &one, NULL);
+    herr_t st;
+    if (f->is_int) { long lv = (long)v; st = H5Dwrite(ds, H5T_NATIVE_LONG, ms, fs, H5P_DEFAULT, &lv); }
+    else st = H5Dwrite(ds, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, &v);
+    H5Sclose(ms);
+    H5Sclose(fs);
+    return st < 0 ? -1 : 0;
+}
+
+/* Rewrite the XDMF sidecar listing every frame written so far (temporary file + rename). */
+static int write_xdmf(const struct sph_output *o)
+{
+    char tmp[1100];
+    snprintf(tmp, sizeof tmp, "%s.tmp", o->xdmf);
+    FILE *f = fopen(tmp, "w");
+    if (!f) return -1;
+    fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
+               "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+    for (long k = 0; k < o->nframes; k++) {
+        long n = o->counts[k];
+        fprintf(f, "   <Grid Name=\"frame%06ld\" GridType=\"Uniform\">\n", k);
+        fprintf(f, "    <Time Value=\"%.17g\"/>\n", o->times[k]);
+        fprintf(f, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%ld\"/>\n", n);
+        fprintf(f, "    <Geometry GeometryType=\"X_Y\">\n");
+        for (int c = 0; c < 2; c++)
+            fprintf(f, "     <DataItem Dimensions=\"%ld\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
+                       "%s:/frames/%06ld/%s</DataItem>\n", n, o->h5name, k, c ? "y" : "x");
+        fprintf(f, "    </Geometry>\n");
+        for (size_t q = 2; q < N_FRAME_FIELDS; q++) {
+            const struct out_field *fd = &frame_fields[q];
+            if (!o->wanted[q]) continue;
+            fprintf(f, "    <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n"
+                       "     <DataItem Dimensions=\"%ld\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">"
+                       "%s:/frames/%06ld/%s</DataItem>\n    </Attribute>\n",
+                    fd->name, n, fd->is_int ? "Int" : "Float", fd->is_int ? 4 : 8, o->h5name, k, fd->name);
+        }
+        fprintf(f, "   </Grid>\n");
+    }
+    fprintf(f, "  </Grid>\n </Domain>\n</Xdmf>\n");
+    int bad = ferror(f);
+    bad |= fclose(f);
+    if (bad) { remove(tmp); return -1; }
+    return rename(tmp, o->xdmf) ? -1 : 0;
+}
+
+static int remember_frame(struct sph_output *o, double t, long n)
+{
+    if (o->nframes == o->cap) {
+        long cap = o->cap ? 2 * o->cap : 64;
+        double *tt = realloc(o->times, (size_t)cap * sizeof *tt);
+        if (!tt) return -1;
+        o->times = tt;
+        long *cc = realloc(o->counts, (size_t)cap * sizeof *cc);
+        if (!cc) return -1;
+        o->counts = cc;
+        o->cap = cap;
+    }
+    o->times[o->nframes] = t;
+    o->counts[o->nframes] = n;
+    o->nframes++;
+    return 0;
+}
+
+static int write_frame_group(struct sim *s, struct sph_output *o)
+{
+    char name[64];
+    snprintf(name, sizeof name, "frames/%06ld", o->nframes);
+    hid_t g = H5Gcreate2(o->file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) return -1;
+    int rc = write_num_attr(g, "time", H5T_NATIVE_DOUBLE, &s->t, 1);
+    rc |= write_num_attr(g, "step", H5T_NATIVE_LONG, &s->step, 1);
+    const void *data[N_FRAME_FIELDS] = { s->x, s->y, s->vx, s->vy, s->rho, s->p, s->type, s->id };
+    for (size_t q = 0; q < N_FRAME_FIELDS && !rc; q++)
+        if (o->wanted[q]) rc = write_dataset(g, &frame_fields[q], data[q], (hsize_t)s->n);
+    H5Gclose(g);
+    return rc;
+}
+
+int sph_output_frame(struct sim *s)
+{
+    struct sph_output *o = s->out;
+    if (!o) return sim_error(s, SPH_ESTATE, "sph_output_frame: no output is open");
+    fluid_wcsph_eos(s); /* pressure of the stored (not the predicted) density */
+    struct sph_diag d;
+    sph_diagnostics(s, &d);
+    double row[N_DIAG] = { d.time, (double)d.step, d.dt, d.ekin, d.max_rho_err, d.max_speed, (double)d.n_particles };
+    int rc = write_frame_group(s, o);
+    for (size_t k = 0; k < N_DIAG && !rc; k++) rc = append_diag(o->diag[k], &diag_fields[k], o->nframes, row[k]);
+    if (!rc) rc = remember_frame(o, s->t, s->n);
+    if (!rc && H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0) rc = -1;
+    if (!rc) rc = write_xdmf(o);
+    if (rc) return sim_error(s, SPH_EIO, "sph_output_frame: writing frame %ld of '%s' failed", o->nframes, o->part);
+    return 0;
+}
+
+int sph_output_close(struct sim *s, const char *status)
+{
+    struct sph_output *o = s->out;
+    if (!o) return sim_error(s, SPH_ESTATE, "sph_output_close: no output is open");
+    s->out = NULL;
+    write_str_attr(o->file, "status", status ? status : "completed");
+    for (size_t k = 0; k < N_DIAG; k++) { H5Dclose(o->diag[k]); o->diag[k] = 0; }
+    herr_t st = H5Fclose(o->file);
+    o->file = 0;
+    int rc = 0;
+    if (st < 0) rc = sim_error(s, SPH_EIO, "sph_output_close: closing '%s' failed", o->part);
+    else if (rename(o->part, o->path))
+        rc = sim_error(s, SPH_EIO, "sph_output_close: cannot rename '%s' to '%s'", o->part, o->path);
+    free_output(o);
+    return rc;
+}
+
+void output_hdf5_abort(struct sim *s)
+{
+    free_output(s->out);
+    s->out = NULL;
+}

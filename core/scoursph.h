@@ -1,0 +1,140 @@
+/*
+ * scoursph.h -- the public C API of the scoursph SPH engine.
+ *
+ * This header is also the cffi `cdef` of the Python binding: python/scoursph/_build.py
+ * reads it and drops the preprocessor lines, so keep everything between the include
+ * guards plain C declarations (no macros, no inline code).  `struct sim` is opaque.
+ *
+ * Conventions: SI units throughout; every function that can fail returns 0 or a negative
+ * SPH_E* code and leaves a message naming the function and the offending value in
+ * sph_errmsg(sim).  Nothing here calls exit() or abort().
+ */
+#ifndef SCOURSPH_H
+#define SCOURSPH_H
+
+/* status codes */
+enum sph_status {
+    SPH_OK = 0,
+    SPH_EINVAL = -1,     /* invalid parameter or particle data */
+    SPH_ENOMEM = -2,     /* allocation failed */
+    SPH_EIO = -3,        /* HDF5 / file error */
+    SPH_EUNSTABLE = -4,  /* the run went unstable (NaN, density runaway, particle left domain) */
+    SPH_ESTATE = -5      /* call out of order (e.g. step before prepare) */
+};
+
+/* particle kinds (field `type`) */
+enum sph_kind {
+    SPH_FLUID = 0,           /* weakly compressible water */
+    SPH_WALL = 1,            /* no-slip dummy wall particle (Morris 1997; Bui et al. 2008) */
+    SPH_WALL_REPULSIVE = 2   /* Monaghan (1994) repulsive boundary particle */
+};
+
+/* what a domain side does (ghost-particle boundaries; particle walls are built by the caller) */
+enum sph_side {
+    SPH_SIDE_OPEN = 0,       /* nothing: particles beyond the side leave the domain (an error) */
+    SPH_SIDE_FREE_SLIP = 1,  /* symmetric mirror ghosts, rebuilt every step */
+    SPH_SIDE_PERIODIC = 2    /* periodic images; both sides of the axis must say periodic */
+};
+
+enum sph_density_mode {
+    SPH_DENSITY_CONTINUITY = 0,  /* d rho/dt = sum m_j v_ij . grad W_ij */
+    SPH_DENSITY_SUMMATION = 1    /* Shepard-normalised summation density */
+};
+
+/* Run parameters.  Fill with sph_params_default() and change what the scene needs. */
+struct sph_params {
+    int dim;                  /* spatial dimension; only 2 is implemented */
+    double dx;                /* initial particle spacing [m] */
+    double h;                 /* smoothing length [m]; kernel support is 2h */
+    double rho0;              /* reference density [kg m-3] */
+    double c0;                /* numerical sound speed [m s-1] */
+    double gamma;             /* Tait exponent [1], 7 for water */
+    double p_background;      /* background pressure added to Tait [Pa] */
+    double nu;                /* laminar kinematic viscosity [m2 s-1]; 0 disables the term */
+    double av_alpha;          /* Monaghan artificial viscosity alpha [1]; 0 and beta 0 disable */
+    double av_beta;           /* Monaghan artificial viscosity beta [1] */
+    double xsph_eps;          /* XSPH epsilon [1]; 0 disables the XSPH loop */
+    double gravity[3];        /* body acceleration [m s-2] */
+    int density_mode;         /* enum sph_density_mode */
+    double cfl;               /* multiplier on the CFL coefficients 0.25, 0.25, 0.125 [1] */
+    double dt_fixed;          /* fixed time step [s]; 0 selects the adaptive CFL step */
+    double domain_lo[3];      /* domain box [m]: fluid outside it has left the domain */
+    double domain_hi[3];
+    int side_lo[3];           /* enum sph_side for the low side of each axis */
+    int side_hi[3];
+    double repulsive_d;       /* Monaghan (1994) strength D [m2 s-2] */
+    double repulsive_r0;      /* its cut-off distance r0 [m] */
+    int repulsive_n1;         /* exponents (12, 6) or (4, 2) */
+    int repulsive_n2;
+    double max_density_error; /* stop when max |rho/rho0 - 1| exceeds this [1] */
+    int reorder_every;        /* physically reorder particles by cell every N steps */
+};
+
+/* Diagnostics of the current state. */
+struct sph_diag {
+    double time;          /* [s] */
+    long step;            /* steps taken */
+    double dt;            /* last time step [s] */
+    double ekin;          /* kinetic energy of the fluid [J m-1 in 2D] */
+    double max_rho_err;   /* max |rho/rho0 - 1| over fluid [1] */
+    double max_speed;     /* max |v| over fluid [m s-1] */
+    long n_particles;     /* real particles (fluid + walls) */
+    long n_fluid;         /* fluid particles */
+};
+
+void sph_params_default(struct sph_params *p);
+
+struct sim *sph_create(void);
+void sph_destroy(struct sim *s);
+const char *sph_errmsg(const struct sim *s);
+
+/* Check and store parameters (derives Tait B, kernel constants). */
+int sph_configure(struct sim *s, const struct sph_params *p);
+
+/* Allocate n particles; their fields are then filled through sph_field_f64/i32.
+ * with_wall_normals != 0 allocates wall_nx, wall_ny, wall_d (needed by SPH_WALL). */
+int sph_alloc_particles(struct sim *s, long n, int with_wall_normals);
+
+/* Pointer to a per-particle field of the first n real particles (NULL if absent).
+ * Valid until the next call that steps or reallocates.  Names: x y vx vy rho p mass
+ * ax ay drho wall_nx wall_ny wall_d (f64); type id (i32). */
+double *sph_field_f64(struct sim *s, const char *name);
+int *sph_field_i32(struct sim *s, const char *name);
+long sph_count(const struct sim *s);
+
+/* Validate particle data, build neighbours, evaluate the initial rates and check a fixed
+ * dt against the stability limits.  Must precede stepping and output. */
+int sph_prepare(struct sim *s);
+
+/* Stability limit of the time step at the current state [s]. */
+double sph_dt_limit(struct sim *s);
+
+int sph_step(struct sim *s, long nsteps);
+/* Step until time reaches t_target (the last step is shortened to land on it) or
+ * max_steps were taken (max_steps <= 0: no limit). */
+int sph_advance_to(struct sim *s, double t_target, long max_steps);
+
+double sph_time(const struct sim *s);
+long sph_step_count(const struct sim *s);
+int sph_diagnostics(struct sim *s, struct sph_diag *out);
+
+/* OpenMP threads used by the engine (<= 0 leaves the default). Returns the count in use. */
+int sph_set_threads(int n);
+
+/* HDF5 output: the file is written as path + ".part" and renamed to path on close. An
+ * XDMF sidecar (path with .xdmf) lists the frames for ParaView.  config_yaml is stored
+ * verbatim as the root attribute `config`; fields is a space-separated subset of
+ * "vx vy rho p" (x y type id are always written), NULL or "" for all.  close stores
+ * `status` ("completed", or the reason the run stopped) as a root attribute. */
+int sph_output_open(struct sim *s, const char *path, const char *config_yaml, const char *fields);
+int sph_output_frame(struct sim *s);
+int sph_output_close(struct sim *s, const char *status);
+
+/* Cubic spline kernel W(r, h) [m^-dim] and dW/dr, and the Tait equation of state
+ * (B = rho0 c0^2 / gamma, no background pressure) and its inverse, for unit tests. */
+double sph_kernel_w(double r, double h, int dim);
+double sph_kernel_dwdr(double r, double h, int dim);
+double sph_eos_tait_pressure(double rho, double rho0, double c0, double gamma);
+double sph_eos_tait_density(double p, double rho0, double c0, double gamma);
+
+#endif

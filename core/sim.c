@@ -1,0 +1,255 @@
+/*
+ * sim.c -- life cycle of `struct sim`: creation, parameter checks, particle storage.
+ *
+ * Fields are registered in one table (field_table) so that growing, permuting and looking
+ * fields up by name all walk the same list.
+ */
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <math.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+#include "sim.h"
+#include "output_hdf5.h"
+
+int sim_error(struct sim *s, int code, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(s->errmsg, sizeof s->errmsg, fmt, ap);
+    va_end(ap);
+    return code;
+}
+
+const char *sph_errmsg(const struct sim *s) { return s ? s->errmsg : "no simulation"; }
+
+void sph_params_default(struct sph_params *p)
+{
+    memset(p, 0, sizeof *p);
+    p->dim = 2;
+    p->dx = 0.01;
+    p->h = 0.012;
+    p->rho0 = 1000.0;
+    p->c0 = 20.0;
+    p->gamma = 7.0;
+    p->av_alpha = 0.1;
+    p->xsph_eps = 0.0;
+    p->density_mode = SPH_DENSITY_CONTINUITY;
+    p->cfl = 1.0;
+    p->domain_hi[0] = p->domain_hi[1] = p->domain_hi[2] = 1.0;
+    p->repulsive_n1 = 12;
+    p->repulsive_n2 = 6;
+    p->max_density_error = 0.1;
+    p->reorder_every = 10;
+}
+
+struct sim *sph_create(void)
+{
+    struct sim *s = calloc(1, sizeof *s);
+    if (s) sph_params_default(&s->par);
+    return s;
+}
+
+/* One entry per per-particle array: where its pointer lives, its element size, whether it
+ * is carried when particles are reordered, and its public name (NULL: internal). */
+struct field_ref { void **ptr; size_t size; int carried; const char *name; int is_int; };
+
+static int field_table(struct sim *s, struct field_ref *f)
+{
+    int k = 0;
+#define F(p, sz, car, nm, isint) f[k++] = (struct field_ref){ (void **)&s->p, sz, car, nm, isint }
+    F(x, sizeof(double), 1, "x", 0);
+    F(y, sizeof(double), 1, "y", 0);
+    F(vx, sizeof(double), 1, "vx", 0);
+    F(vy, sizeof(double), 1, "vy", 0);
+    F(rho, sizeof(double), 1, "rho", 0);
+    F(p, sizeof(double), 1, "p", 0);
+    F(mass, sizeof(double), 1, "mass", 0);
+    F(type, sizeof(int), 1, "type", 1);
+    F(id, sizeof(int), 1, "id", 1);
+    F(ax, sizeof(double), 1, "ax", 0);
+    F(ay, sizeof(double), 1, "ay", 0);
+    F(drho, sizeof(double), 1, "drho", 0);
+    F(vxh, sizeof(double), 1, NULL, 0);
+    F(vyh, sizeof(double), 1, NULL, 0);
+    F(rhoh, sizeof(double), 1, NULL, 0);
+    F(xsx, sizeof(double), 1, NULL, 0);
+    F(xsy, sizeof(double), 1, NULL, 0);
+    F(pr2, sizeof(double), 0, NULL, 0);
+    F(wall_nx, sizeof(double), 1, "wall_nx", 0);
+    F(wall_ny, sizeof(double), 1, "wall_ny", 0);
+    F(wall_d, sizeof(double), 1, "wall_d", 0);
+#undef F
+    return k;
+}
+#define FIELD_MAX 32
+
+/* Which optional fields this scene needs. */
+static int field_wanted(const struct sim *s, void **ptr)
+{
+    if (ptr == (void **)&s->drho || ptr == (void **)&s->rhoh)
+        return s->par.density_mode == SPH_DENSITY_CONTINUITY;
+    if (ptr == (void **)&s->xsx || ptr == (void **)&s->xsy) return s->par.xsph_eps > 0.0;
+    if (ptr == (void **)&s->wall_nx || ptr == (void **)&s->wall_ny || ptr == (void **)&s->wall_d)
+        return s->with_wall_normals;
+    return 1;
+}
+
+void sph_destroy(struct sim *s)
+{
+    if (!s) return;
+    if (s->out) output_hdf5_abort(s);
+    struct field_ref f[FIELD_MAX];
+    int nf = field_table(s, f);
+    for (int k = 0; k < nf; k++) free(*f[k].ptr);
+    free(s->ghost_src);
+    free(s->ghost_flip);
+    neighbour_cells_free(&s->grid);
+    free(s);
+}
+
+int sim_reserve(struct sim *s, long need)
+{
+    if (need <= s->cap) return 0;
+    long cap = need + need / 4 + 64;
+    struct field_ref f[FIELD_MAX];
+    int nf = field_table(s, f);
+    for (int k = 0; k < nf; k++) {
+        if (!field_wanted(s, f[k].ptr)) continue;
+        void *q = realloc(*f[k].ptr, (size_t)cap * f[k].size);
+        if (!q) return sim_error(s, SPH_ENOMEM, "sim_reserve: out of memory for %ld particles", cap);
+        memset((char *)q + (size_t)s->cap * f[k].size, 0, (size_t)(cap - s->cap) * f[k].size);
+        *f[k].ptr = q;
+    }
+    s->cap = cap;
+    return 0;
+}
+
+int sim_permute(struct sim *s, const long *order)
+{
+    struct field_ref f[FIELD_MAX];
+    int nf = field_table(s, f);
+    for (int k = 0; k < nf; k++) {
+        if (!*f[k].ptr || !f[k].carried) continue;
+        char *src = *f[k].ptr;
+        char *dst = malloc((size_t)s->cap * f[k].size);
+        if (!dst) return sim_error(s, SPH_ENOMEM, "sim_permute: out of memory");
+        size_t sz = f[k].size;
+        if (sz == sizeof(double)) {
+            const double *a = (const double *)src;
+            double *b = (double *)dst;
+            for (long i = 0; i < s->n; i++) b[i] = a[order[i]];
+        } else {
+            const int *a = (const int *)src;
+            int *b = (int *)dst;
+            for (long i = 0; i < s->n; i++) b[i] = a[order[i]];
+        }
+        free(src);
+        *f[k].ptr = dst;
+    }
+    return 0;
+}
+
+static int check_params(struct sim *s, const struct sph_params *p)
+{
+    const char *fn = "sph_configure";
+    if (p->dim != 2) return sim_error(s, SPH_EINVAL, "%s: dim = %d; only 2 is implemented", fn, p->dim);
+    if (!(p->dx > 0)) return sim_error(s, SPH_EINVAL, "%s: dx = %g must be > 0", fn, p->dx);
+    if (!(p->h > 0)) return sim_error(s, SPH_EINVAL, "%s: h = %g must be > 0", fn, p->h);
+    if (!(p->rho0 > 0)) return sim_error(s, SPH_EINVAL, "%s: rho0 = %g must be > 0", fn, p->rho0);
+    if (!(p->c0 > 0)) return sim_error(s, SPH_EINVAL, "%s: c0 = %g must be > 0", fn, p->c0);
+    if (!(p->gamma >= 1)) return sim_error(s, SPH_EINVAL, "%s: gamma = %g must be >= 1", fn, p->gamma);
+    if (!(p->nu >= 0)) return sim_error(s, SPH_EINVAL, "%s: nu = %g must be >= 0", fn, p->nu);
+    if (!(p->av_alpha >= 0 && p->av_beta >= 0))
+        return sim_error(s, SPH_EINVAL, "%s: artificial viscosity alpha = %g, beta = %g must be >= 0",
+                         fn, p->av_alpha, p->av_beta);
+    if (!(p->xsph_eps >= 0 && p->xsph_eps <= 1))
+        return sim_error(s, SPH_EINVAL, "%s: xsph_eps = %g must lie in [0, 1]", fn, p->xsph_eps);
+    if (p->density_mode != SPH_DENSITY_CONTINUITY && p->density_mode != SPH_DENSITY_SUMMATION)
+        return sim_error(s, SPH_EINVAL, "%s: density_mode = %d unknown", fn, p->density_mode);
+    if (!(p->cfl > 0 && p->cfl <= 4))
+        return sim_error(s, SPH_EINVAL, "%s: cfl = %g must lie in (0, 4]", fn, p->cfl);
+    if (!(p->dt_fixed >= 0)) return sim_error(s, SPH_EINVAL, "%s: dt_fixed = %g must be >= 0", fn, p->dt_fixed);
+    if (!(p->max_density_error > 0))
+        return sim_error(s, SPH_EINVAL, "%s: max_density_error = %g must be > 0", fn, p->max_density_error);
+    if (p->reorder_every < 1)
+        return sim_error(s, SPH_EINVAL, "%s: reorder_every = %d must be >= 1", fn, p->reorder_every);
+    for (int a = 0; a < p->dim; a++) {
+        if (!(p->domain_hi[a] - p->domain_lo[a] > 2 * p->h))
+            return sim_error(s, SPH_EINVAL, "%s: domain axis %d [%g, %g] is empty or thinner than 2h",
+                             fn, a, p->domain_lo[a], p->domain_hi[a]);
+        int lo = p->side_lo[a], hi = p->side_hi[a];
+        if (lo < SPH_SIDE_OPEN || lo > SPH_SIDE_PERIODIC || hi < SPH_SIDE_OPEN || hi > SPH_SIDE_PERIODIC)
+            return sim_error(s, SPH_EINVAL, "%s: side kind of axis %d unknown (%d, %d)", fn, a, lo, hi);
+        if ((lo == SPH_SIDE_PERIODIC) != (hi == SPH_SIDE_PERIODIC))
+            return sim_error(s, SPH_EINVAL, "%s: axis %d is periodic on one side only", fn, a);
+    }
+    return 0;
+}
+
+int sph_configure(struct sim *s, const struct sph_params *p)
+{
+    if (s->n > 0) return sim_error(s, SPH_ESTATE, "sph_configure: call before sph_alloc_particles");
+    int rc = check_params(s, p);
+    if (rc) return rc;
+    s->par = *p;
+    s->tait_b = p->rho0 * p->c0 * p->c0 / p->gamma; /* B = rho0 c0^2 / gamma */
+    s->support = 2.0 * p->h;
+    if (s->par.repulsive_r0 <= 0) s->par.repulsive_r0 = p->dx;
+    if (s->par.repulsive_d <= 0) s->par.repulsive_d = 0.025 * p->c0 * p->c0; /* ~5 g H for c0 = 10 sqrt(2 g H) */
+    s->configured = 1;
+    return 0;
+}
+
+int sph_alloc_particles(struct sim *s, long n, int with_wall_normals)
+{
+    if (!s->configured) return sim_error(s, SPH_ESTATE, "sph_alloc_particles: call sph_configure first");
+    if (s->n > 0) return sim_error(s, SPH_ESTATE, "sph_alloc_particles: particles already allocated");
+    if (n <= 0 || n > 1000000000L) return sim_error(s, SPH_EINVAL, "sph_alloc_particles: n = %ld must be > 0", n);
+    s->with_wall_normals = with_wall_normals != 0;
+    int rc = sim_reserve(s, n);
+    if (rc) return rc;
+    s->n = n;
+    for (long i = 0; i < n; i++) s->id[i] = (int)i;
+    return 0;
+}
+
+long sph_count(const struct sim *s) { return s->n; }
+double sph_time(const struct sim *s) { return s->t; }
+long sph_step_count(const struct sim *s) { return s->step; }
+
+static struct field_ref *find_field(struct sim *s, const char *name, struct field_ref *f)
+{
+    int nf = field_table(s, f);
+    for (int k = 0; k < nf; k++)
+        if (f[k].name && strcmp(f[k].name, name) == 0) return &f[k];
+    return NULL;
+}
+
+double *sph_field_f64(struct sim *s, const char *name)
+{
+    struct field_ref f[FIELD_MAX];
+    struct field_ref *r = find_field(s, name, f);
+    return (r && !r->is_int) ? (double *)*r->ptr : NULL;
+}
+
+int *sph_field_i32(struct sim *s, const char *name)
+{
+    struct field_ref f[FIELD_MAX];
+    struct field_ref *r = find_field(s, name, f);
+    return (r && r->is_int) ? (int *)*r->ptr : NULL;
+}
+
+int sph_set_threads(int n)
+{
+#ifdef _OPENMP
+    if (n > 0) omp_set_num_threads(n);
+    return omp_get_max_threads();
+#else
+    (void)n;
+    return 1;
+#endif
+}

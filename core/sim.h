@@ -1,0 +1,78 @@
+/*
+ * sim.h -- the engine's internal state: one `struct sim` passed explicitly everywhere.
+ *
+ * Storage is structure-of-arrays.  Slots [0, n) hold real particles (fluid and walls),
+ * slots [n, n + n_ghost) hold ghost particles (mirror / periodic images) rebuilt every
+ * step from their source particle `ghost_src`.  Optional fields (wall normals, the
+ * density-rate arrays of the continuity form, XSPH) are NULL when a scene has no use
+ * for them.
+ */
+#ifndef SCOURSPH_SIM_H
+#define SCOURSPH_SIM_H
+
+#include <stddef.h>
+#include "scoursph.h"
+#include "neighbour_cells.h"
+
+#define SPH_ERRMSG_LEN 512
+
+struct sph_output; /* output_hdf5.c */
+
+struct sim {
+    struct sph_params par;
+    int configured, prepared;
+
+    /* derived constants (sph_configure) */
+    double tait_b;           /* B = rho0 c0^2 / gamma [Pa] */
+    double support;          /* kernel support radius 2h [m] */
+
+    /* particles */
+    long n;                  /* real particles */
+    long n_ghost;            /* ghosts after the real ones */
+    long cap;                /* allocated slots */
+    long n_fluid;
+    int has_walls, has_repulsive, with_wall_normals;
+
+    double *x, *y;           /* position [m] */
+    double *vx, *vy;         /* velocity [m s-1] (full step; predicted during the rate pass) */
+    double *rho;             /* density [kg m-3] */
+    double *p;               /* pressure [Pa] */
+    double *mass;            /* mass [kg] (per unit depth in 2D) */
+    int *type;               /* enum sph_kind */
+    int *id;                 /* persistent particle id */
+    double *ax, *ay;         /* acceleration [m s-2] */
+    double *drho;            /* density rate [kg m-3 s-1] (continuity mode) */
+    double *vxh, *vyh;       /* half-step velocity (leapfrog) */
+    double *rhoh;            /* half-step density (continuity mode) */
+    double *xsx, *xsy;       /* XSPH velocity correction [m s-1] (xsph_eps > 0) */
+    double *pr2;             /* p / rho^2, per particle, for the symmetric pressure term */
+    double *wall_nx, *wall_ny; /* unit normal of the wall surface, into the fluid */
+    double *wall_d;          /* distance of the wall particle behind the surface [m] */
+    long *ghost_src;         /* source of each ghost (indexed from 0 for slot n) */
+    int *ghost_flip;         /* bit 0: vx negated, bit 1: vy negated */
+
+    struct cell_grid grid;
+
+    /* time */
+    double t, dt, dt_prev;
+    long step;
+    double max_rho_err, max_speed, max_accel;
+
+    struct sph_output *out;
+    char errmsg[SPH_ERRMSG_LEN];
+};
+
+/* Write a message into s->errmsg and return code. */
+int sim_error(struct sim *s, int code, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* Make room for at least `need` slots (real + ghosts), keeping contents. */
+int sim_reserve(struct sim *s, long need);
+
+/* Permute real particles [0, n) by `order` (new slot k holds old particle order[k]). */
+int sim_permute(struct sim *s, const long *order);
+
+#endif

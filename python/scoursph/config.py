@@ -1,0 +1,168 @@
+"""Scene configuration: load YAML, apply ``--set`` overrides, validate, fill defaults.
+
+Every error is a :class:`ConfigError` whose message starts with the dotted key it concerns.
+Validation is complete before any C call, so a bad config never starts a run or writes output.
+"""
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+from importlib import resources
+from pathlib import Path
+from typing import Any, Iterable, Mapping
+
+import jsonschema
+import yaml
+
+from .errors import ConfigError
+
+_SCHEMA = None
+
+
+def scene_schema() -> dict:
+    """The JSON Schema of a scene (``schemas/scene.schema.yaml``)."""
+    global _SCHEMA
+    if _SCHEMA is None:
+        text = resources.files("scoursph").joinpath("schemas/scene.schema.yaml").read_text()
+        _SCHEMA = yaml.safe_load(text)
+    return _SCHEMA
+
+
+def _key(path: Iterable) -> str:
+    parts = []
+    for p in path:
+        parts.append(f"[{p}]" if isinstance(p, int) else ("." + str(p) if parts else str(p)))
+    return "".join(parts) or "<root>"
+
+
+def _describe(err: jsonschema.ValidationError) -> str:
+    path = list(err.absolute_path)
+    if err.validator == "additionalProperties":
+        allowed = sorted(err.schema.get("properties", {}))
+        extra = sorted(set(err.instance) - set(allowed))
+        keys = ", ".join(_key(path + [e]) for e in extra)
+        return f"{keys}: unknown key (allowed here: {', '.join(allowed)})"
+    if err.validator == "required":
+        return f"{_key(path)}: {err.message}"
+    if err.validator == "enum":
+        return f"{_key(path)}: {err.instance!r} is not one of {err.validator_value}"
+    return f"{_key(path)}: {err.message}"
+
+
+def _fill_defaults(schema: Mapping, node: Any, root: Mapping) -> Any:
+    """Insert schema defaults into dicts (recursively, following $ref)."""
+    if "$ref" in schema:
+        ref = schema["$ref"].split("/")[-1]
+        schema = {**root["$defs"][ref], **{k: v for k, v in schema.items() if k != "$ref"}}
+    if isinstance(node, dict):
+        for k, sub in schema.get("properties", {}).items():
+            if k not in node and "default" in sub:
+                node[k] = copy.deepcopy(sub["default"])
+            if k in node:
+                node[k] = _fill_defaults(sub, node[k], root)
+    elif isinstance(node, list) and isinstance(schema.get("items"), dict):
+        return [_fill_defaults(schema["items"], v, root) for v in node]
+    return node
+
+
+def apply_overrides(cfg: dict, overrides: Iterable[str]) -> dict:
+    """Apply ``key.sub=value`` strings (value parsed as YAML) to a config dict."""
+    cfg = copy.deepcopy(cfg)
+    for item in overrides or ():
+        if "=" not in item:
+            raise ConfigError(f"--set {item!r}: expected key=value")
+        key, text = item.split("=", 1)
+        parts = key.strip().split(".")
+        node = cfg
+        for p in parts[:-1]:
+            if isinstance(node, list):
+                node = node[int(p)]
+            else:
+                node = node.setdefault(p, {})
+        value = yaml.safe_load(text)
+        if isinstance(node, list):
+            node[int(parts[-1])] = value
+        else:
+            node[parts[-1]] = value
+    return cfg
+
+
+def _check_semantics(cfg: dict) -> None:
+    lo, hi = cfg["domain"]["lo"], cfg["domain"]["hi"]
+    for a, axis in enumerate("xy"):
+        if not hi[a] > lo[a]:
+            raise ConfigError(f"domain.hi: {axis} = {hi[a]} must exceed domain.lo {axis} = {lo[a]}")
+    dx = cfg["particles"]["spacing"]
+    walls = cfg["walls"]
+    for a, (s0, s1) in enumerate((("left", "right"), ("bottom", "top"))):
+        p0, p1 = walls[s0]["type"] == "periodic", walls[s1]["type"] == "periodic"
+        if p0 != p1:
+            raise ConfigError(f"walls.{s0 if not p0 else s1}.type: a periodic axis needs both "
+                              f"walls.{s0} and walls.{s1} periodic")
+        if p0:
+            n = (hi[a] - lo[a]) / dx
+            if abs(n - round(n)) > 1e-6:
+                raise ConfigError(f"particles.spacing: the periodic length {hi[a] - lo[a]} m is not a "
+                                  f"whole number of spacings {dx} m")
+    for i, b in enumerate(cfg["blocks"]):
+        where = f"blocks[{i}] ({b['name']})"
+        if b["shape"] == "rectangle":
+            for k in ("lo", "hi"):
+                if k not in b:
+                    raise ConfigError(f"blocks[{i}].{k}: a rectangle needs lo and hi ({where})")
+            if not all(b["hi"][a] > b["lo"][a] for a in range(2)):
+                raise ConfigError(f"blocks[{i}].hi: must exceed lo on both axes ({where})")
+            if "vertices" in b:
+                raise ConfigError(f"blocks[{i}].vertices: a rectangle takes lo and hi, not vertices")
+        else:
+            if "vertices" not in b:
+                raise ConfigError(f"blocks[{i}].vertices: a polygon needs vertices ({where})")
+            if "lo" in b or "hi" in b:
+                raise ConfigError(f"blocks[{i}]: a polygon takes vertices, not lo/hi")
+    names = [b["name"] for b in cfg["blocks"]]
+    dup = {n for n in names if names.count(n) > 1}
+    if dup:
+        raise ConfigError(f"blocks: block names must be unique (repeated: {', '.join(sorted(dup))})")
+    t = cfg["time"]
+    out = cfg.get("output", {})
+    if "interval" in out and out["interval"] > t["end"]:
+        raise ConfigError(f"output.interval: {out['interval']} s exceeds time.end = {t['end']} s")
+
+
+def resolve_config(cfg: Mapping, overrides: Iterable[str] = ()) -> dict:
+    """Validate a config mapping (after overrides) and return it with all defaults filled."""
+    if not isinstance(cfg, Mapping):
+        raise ConfigError(f"<root>: a scene config must be a mapping, got {type(cfg).__name__}")
+    cfg = apply_overrides(dict(cfg), overrides)
+    schema = scene_schema()
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(cfg), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
+    if errors:
+        raise ConfigError("; ".join(_describe(e) for e in errors[:5]))
+    cfg = _fill_defaults(schema, copy.deepcopy(cfg), schema)
+    _check_semantics(cfg)
+    return cfg
+
+
+def load_config(path: str | Path, overrides: Iterable[str] = ()) -> dict:
+    """Read a YAML scene config, apply overrides, validate it and fill defaults."""
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as e:
+        raise ConfigError(f"<file>: cannot read config {path}: {e.strerror}") from None
+    try:
+        cfg = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        raise ConfigError(f"<file>: {path} is not valid YAML: {e}") from None
+    return resolve_config(cfg, overrides)
+
+
+def config_hash(cfg: Mapping) -> str:
+    """Stable short hash of a resolved config."""
+    return hashlib.sha256(json.dumps(cfg, sort_keys=True).encode()).hexdigest()[:16]
+
+
+def dump_config(cfg: Mapping) -> str:
+    return yaml.safe_dump(dict(cfg), sort_keys=False)

@@ -1,0 +1,93 @@
+"""Read a run's HDF5 output into xarray."""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+import h5py
+import numpy as np
+import xarray as xr
+import yaml
+
+FIELD_ORDER = ("x", "y", "vx", "vy", "rho", "p", "type", "id")
+
+
+def _attrs(obj) -> dict:
+    out = {}
+    for k, v in obj.attrs.items():
+        if isinstance(v, bytes):
+            v = v.decode()
+        out[k] = v.tolist() if isinstance(v, np.ndarray) else v
+    return out
+
+
+class Run:
+    """An scoursph HDF5 output (complete, or the .part file of a run that was killed)."""
+
+    def __init__(self, path: str | os.PathLike):
+        p = Path(path)
+        if p.is_dir():
+            found = sorted(p.glob("*.h5")) or sorted(p.glob("*.h5.part"))
+            if not found:
+                raise FileNotFoundError(f"no .h5 output in {p}")
+            p = found[0]
+        if not p.exists() and Path(str(p) + ".part").exists():
+            p = Path(str(p) + ".part")
+        self.path = p
+        with h5py.File(p, "r") as f:
+            self.attrs = _attrs(f)
+            self.frame_names = sorted(f["frames"].keys())
+            self.times = np.array([f["frames"][k].attrs["time"] for k in self.frame_names])
+        self.config = yaml.safe_load(self.attrs.get("config", "")) or {}
+
+    @property
+    def complete(self) -> bool:
+        return self.attrs.get("status") == "completed"
+
+    def __len__(self) -> int:
+        return len(self.frame_names)
+
+    def frame(self, k: int) -> xr.Dataset:
+        """Frame k (negative counts from the end), particles sorted by id."""
+        name = self.frame_names[k]
+        with h5py.File(self.path, "r") as f:
+            g = f["frames"][name]
+            ids = g["id"][...]
+            order = np.argsort(ids, kind="stable")
+            data = {}
+            for fld in FIELD_ORDER:
+                if fld in g and fld != "id":
+                    ds = g[fld]
+                    data[fld] = xr.Variable(("particle",), ds[...][order], attrs=_attrs(ds))
+            ds = xr.Dataset(data, coords={"particle": ids[order]},
+                            attrs={"time": float(g.attrs["time"]), "step": int(g.attrs["step"])})
+        ds["particle"].attrs.update(long_name="particle id", units="1")
+        return ds
+
+    def frames(self):
+        for k in range(len(self)):
+            yield self.frame(k)
+
+    def diagnostics(self) -> xr.Dataset:
+        with h5py.File(self.path, "r") as f:
+            g = f["diagnostics"]
+            t = g["time"][...]
+            data = {k: xr.Variable(("time",), g[k][...], attrs=_attrs(g[k])) for k in g if k != "time"}
+            tattrs = _attrs(g["time"])
+        ds = xr.Dataset(data, coords={"time": t})
+        ds["time"].attrs.update(tattrs)
+        return ds
+
+    def to_dataset(self) -> xr.Dataset:
+        """All frames stacked as (time, particle); particles missing from a frame are NaN."""
+        frames = list(self.frames())
+        ds = xr.concat(frames, dim="time", join="outer", combine_attrs="drop")
+        ds = ds.assign_coords(time=("time", self.times, {"units": "s", "long_name": "simulated time"}))
+        ds.attrs.update({k: v for k, v in self.attrs.items() if k != "config"})
+        ds.attrs["config"] = self.attrs.get("config", "")
+        return ds
+
+
+def open_run(path: str | os.PathLike) -> Run:
+    """Open a run's output (the .h5 file, its directory, or a killed run's .h5.part)."""
+    return Run(path)

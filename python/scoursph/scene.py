@@ -1,0 +1,257 @@
+"""Build the particles and engine parameters of a scene from a resolved config.
+
+Lattice: particles sit at domain.lo + (i + 1/2) dx, so a block edge on the lattice lines
+gives a layer of particles dx/2 inside it.  Domain walls:
+
+* no_slip -- ceil(2h/dx) layers of dummy particles outside the side, each storing the
+  normal of the wall surface (into the fluid) and its distance d_B behind it; the bottom
+  and top walls also cover the corners when the adjoining side is a particle wall.
+* repulsive -- one line of Monaghan (1994) particles dx/2 outside the side at spacing dx/2
+  (so fluid at rest sits at the cut-off r0 = dx and feels no force).
+* free_slip, periodic -- ghost particles made by the engine every step.
+"""
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .errors import ConfigError
+
+FLUID, WALL, WALL_REPULSIVE = 0, 1, 2
+SIDES = ("left", "right", "bottom", "top")
+
+
+@dataclass
+class ParticleSet:
+    x: list = field(default_factory=list)
+    y: list = field(default_factory=list)
+    vx: list = field(default_factory=list)
+    vy: list = field(default_factory=list)
+    rho: list = field(default_factory=list)
+    mass: list = field(default_factory=list)
+    type: list = field(default_factory=list)
+    wall_nx: list = field(default_factory=list)
+    wall_ny: list = field(default_factory=list)
+    wall_d: list = field(default_factory=list)
+
+    def add(self, x, y, vx, vy, rho, mass, kind, nx=None, ny=None, d=None):
+        n = len(x)
+        self.x.append(np.asarray(x, float))
+        self.y.append(np.asarray(y, float))
+        self.vx.append(np.broadcast_to(np.asarray(vx, float), (n,)))
+        self.vy.append(np.broadcast_to(np.asarray(vy, float), (n,)))
+        self.rho.append(np.broadcast_to(np.asarray(rho, float), (n,)))
+        self.mass.append(np.broadcast_to(np.asarray(mass, float), (n,)))
+        self.type.append(np.full(n, kind, np.int32))
+        z = np.zeros(n)
+        self.wall_nx.append(z if nx is None else np.broadcast_to(np.asarray(nx, float), (n,)))
+        self.wall_ny.append(z if ny is None else np.broadcast_to(np.asarray(ny, float), (n,)))
+        self.wall_d.append(z if d is None else np.broadcast_to(np.asarray(d, float), (n,)))
+
+    def arrays(self) -> dict:
+        out = {}
+        for k in ("x", "y", "vx", "vy", "rho", "mass", "type", "wall_nx", "wall_ny", "wall_d"):
+            parts = getattr(self, k)
+            out[k] = np.concatenate(parts) if parts else np.zeros(0)
+        out["type"] = out["type"].astype(np.int32)
+        return out
+
+
+def point_in_polygon(px, py, verts) -> np.ndarray:
+    """Even-odd ray casting; points exactly on an edge count by the half-open rule."""
+    inside = np.zeros(px.shape, bool)
+    v = np.asarray(verts, float)
+    xj, yj = v[-1]
+    for xi, yi in v:
+        cond = (yi > py) != (yj > py)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            xc = (xj - xi) * (py - yi) / (yj - yi) + xi
+        inside ^= cond & (px < xc)
+        xj, yj = xi, yi
+    return inside
+
+
+def _polygon_of(block) -> np.ndarray:
+    if block["shape"] == "rectangle":
+        (x0, y0), (x1, y1) = block["lo"], block["hi"]
+        return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]], float)
+    return np.asarray(block["vertices"], float)
+
+
+def _lattice_in(poly, lo, dx):
+    """Lattice points lo + (i+1/2) dx inside the polygon."""
+    bmin, bmax = poly.min(axis=0), poly.max(axis=0)
+    i0 = math.floor((bmin[0] - lo[0]) / dx - 0.5) - 1
+    i1 = math.ceil((bmax[0] - lo[0]) / dx - 0.5) + 1
+    j0 = math.floor((bmin[1] - lo[1]) / dx - 0.5) - 1
+    j1 = math.ceil((bmax[1] - lo[1]) / dx - 0.5) + 1
+    ii, jj = np.meshgrid(np.arange(i0, i1 + 1), np.arange(j0, j1 + 1), indexing="xy")
+    px = lo[0] + (ii.ravel() + 0.5) * dx
+    py = lo[1] + (jj.ravel() + 0.5) * dx
+    m = point_in_polygon(px, py, poly)
+    return ii.ravel()[m], jj.ravel()[m], px[m], py[m]
+
+
+def _edge_normals(poly, px, py):
+    """Outward normal of the nearest polygon edge and the distance to it, per point."""
+    best_d = np.full(px.shape, np.inf)
+    nx = np.zeros(px.shape)
+    ny = np.zeros(px.shape)
+    area = 0.5 * np.sum(poly[:, 0] * np.roll(poly[:, 1], -1) - np.roll(poly[:, 0], -1) * poly[:, 1])
+    orient = 1.0 if area > 0 else -1.0
+    for k in range(len(poly)):
+        a, b = poly[k], poly[(k + 1) % len(poly)]
+        e = b - a
+        L = np.hypot(*e)
+        t = np.clip(((px - a[0]) * e[0] + (py - a[1]) * e[1]) / (L * L), 0.0, 1.0)
+        d = np.hypot(px - (a[0] + t * e[0]), py - (a[1] + t * e[1]))
+        better = d < best_d
+        best_d = np.where(better, d, best_d)
+        # outward normal of a counter-clockwise polygon is (e_y, -e_x)
+        nx = np.where(better, orient * e[1] / L, nx)
+        ny = np.where(better, -orient * e[0] / L, ny)
+    return nx, ny, best_d
+
+
+def _tait_density(p, rho0, c0, gamma):
+    b = rho0 * c0 * c0 / gamma
+    return rho0 * (1.0 + p / b) ** (1.0 / gamma)
+
+
+def sound_speed(cfg) -> float:
+    """c0 from the config: given, or sound_speed_factor x expected maximum speed."""
+    w = cfg["materials"]["water"]
+    g = math.hypot(*cfg["gravity"])
+    if "expected_max_speed" in w:
+        vmax = w["expected_max_speed"]
+    else:
+        heights = [(_polygon_of(b)[:, 1].max() - _polygon_of(b)[:, 1].min())
+                   for b in cfg["blocks"] if b["material"] == "water"]
+        vmax = math.sqrt(2.0 * g * max(heights)) if heights and g > 0 else None
+    if "sound_speed" in w:
+        c0 = w["sound_speed"]
+        if "expected_max_speed" in w and c0 < w["sound_speed_factor"] * vmax:
+            raise ConfigError(f"materials.water.sound_speed: c0 = {c0} m/s is below sound_speed_factor "
+                              f"({w['sound_speed_factor']}) x expected_max_speed ({vmax} m/s)")
+        return float(c0)
+    if vmax is None:
+        raise ConfigError("materials.water.sound_speed: give sound_speed or expected_max_speed "
+                          "(no gravity-driven default without gravity and water blocks)")
+    return float(w["sound_speed_factor"] * vmax)
+
+
+def _fill_blocks(cfg, ps: ParticleSet, c0: float):
+    lo = cfg["domain"]["lo"]
+    hi = cfg["domain"]["hi"]
+    dx = cfg["particles"]["spacing"]
+    w = cfg["materials"]["water"]
+    rho0, gamma = w["density"], w["gamma"]
+    gy = cfg["gravity"][1]
+    owner = {}
+    for bi, b in enumerate(cfg["blocks"]):
+        poly = _polygon_of(b)
+        ii, jj, px, py = _lattice_in(poly, lo, dx)
+        if len(px) == 0:
+            raise ConfigError(f"blocks[{bi}] ({b['name']}): holds no lattice point at spacing {dx} m")
+        for i, j in zip(ii.tolist(), jj.tolist()):
+            prev = owner.setdefault((i, j), bi)
+            if prev != bi:
+                raise ConfigError(f"blocks[{bi}] ({b['name']}): overlaps blocks[{prev}] "
+                                  f"({cfg['blocks'][prev]['name']}) near ({lo[0] + (i + .5) * dx:.4g}, "
+                                  f"{lo[1] + (j + .5) * dx:.4g}) m")
+        vel = b.get("velocity", [0.0, 0.0])
+        if b["material"] == "water":
+            outside = (px < lo[0]) | (px > hi[0]) | (py < lo[1]) | (py > hi[1])
+            if outside.any():
+                raise ConfigError(f"blocks[{bi}] ({b['name']}): water extends outside the domain "
+                                  f"{lo}..{hi}")
+            rho = np.full(px.shape, float(rho0))
+            if b.get("hydrostatic", True) and gy < 0:
+                rho = _tait_density(rho0 * (-gy) * (poly[:, 1].max() - py), rho0, c0, gamma)
+            ps.add(px, py, vel[0], vel[1], rho, rho * dx * dx, FLUID)
+        else:
+            nx, ny, d = _edge_normals(poly, px, py)
+            ps.add(px, py, vel[0], vel[1], rho0, rho0 * dx * dx, WALL, nx, ny, d)
+
+
+def _side_walls(cfg, ps: ParticleSet):
+    lo = cfg["domain"]["lo"]
+    hi = cfg["domain"]["hi"]
+    dx = cfg["particles"]["spacing"]
+    h = cfg["particles"]["h_factor"] * dx
+    rho0 = cfg["materials"]["water"]["density"]
+    m = rho0 * dx * dx
+    walls = cfg["walls"]
+    nl = math.ceil(2.0 * h / dx - 1e-9)
+    particle_wall = {s: walls[s]["type"] in ("no_slip", "repulsive") for s in SIDES}
+    for side in SIDES:
+        kind = walls[side]["type"]
+        if kind not in ("no_slip", "repulsive"):
+            continue
+        vel = walls[side].get("velocity", [0.0, 0.0])
+        axis = 1 if side in ("bottom", "top") else 0     # axis normal to the side
+        sign = 1.0 if side in ("left", "bottom") else -1.0   # normal into the fluid
+        face = (lo if sign > 0 else hi)[axis]
+        other = 1 - axis
+        a0, a1 = lo[other], hi[other]
+        # horizontal walls own the corners next to particle side walls
+        ext0 = ext1 = 0.0
+        if axis == 1:
+            ext0 = nl * dx if particle_wall["left"] else 0.0
+            ext1 = nl * dx if particle_wall["right"] else 0.0
+        if kind == "no_slip":
+            t = np.arange(a0 - ext0 + 0.5 * dx, a1 + ext1, dx)
+            t = t[t < a1 + ext1 - 1e-9 * dx]
+            for k in range(nl):
+                depth = (k + 0.5) * dx
+                n = face - sign * depth
+                pos = (t, np.full_like(t, n)) if axis == 1 else (np.full_like(t, n), t)
+                # nearest point of the wall surface (corners: the corner point)
+                sx = np.clip(pos[0], lo[0], hi[0]) if axis == 1 else np.full_like(t, face)
+                sy = np.full_like(t, face) if axis == 1 else np.clip(pos[1], lo[1], hi[1])
+                ddx, ddy = sx - pos[0], sy - pos[1]
+                d = np.hypot(ddx, ddy)
+                ps.add(pos[0], pos[1], vel[0], vel[1], rho0, m, WALL, ddx / d, ddy / d, d)
+        else:
+            t = np.arange(a0 - ext0 - 0.5 * dx, a1 + ext1 + 0.5 * dx + 1e-9 * dx, 0.5 * dx)
+            n = face - sign * 0.5 * dx
+            pos = (t, np.full_like(t, n)) if axis == 1 else (np.full_like(t, n), t)
+            ps.add(pos[0], pos[1], vel[0], vel[1], rho0, m, WALL_REPULSIVE)
+
+
+SIDE_CODE = {"open": 0, "no_slip": 0, "repulsive": 0, "free_slip": 1, "periodic": 2}
+DENSITY_CODE = {"continuity": 0, "summation": 1}
+
+
+def build_scene(cfg) -> tuple[dict, dict]:
+    """Engine parameters and particle arrays of a resolved config."""
+    dx = cfg["particles"]["spacing"]
+    w = cfg["materials"]["water"]
+    c0 = sound_speed(cfg)
+    ps = ParticleSet()
+    _fill_blocks(cfg, ps, c0)
+    _side_walls(cfg, ps)
+    arr = ps.arrays()
+    if not np.any(arr["type"] == FLUID):
+        raise ConfigError("blocks: the scene has no water block")
+    g = list(cfg["gravity"])
+    bf = cfg.get("body_force", [0.0, 0.0])
+    av = w.get("artificial_viscosity", {"alpha": 0.1, "beta": 0.0})
+    rep = cfg.get("repulsive", {})
+    walls = cfg["walls"]
+    params = dict(
+        dim=2, dx=dx, h=cfg["particles"]["h_factor"] * dx, rho0=w["density"], c0=c0, gamma=w["gamma"],
+        p_background=w["background_pressure"], nu=w["viscosity"], av_alpha=av["alpha"], av_beta=av["beta"],
+        xsph_eps=w["xsph"], gravity=[g[0] + bf[0], g[1] + bf[1], 0.0],
+        density_mode=DENSITY_CODE[cfg["density"]], cfl=cfg["time"]["cfl"], dt_fixed=cfg["time"].get("dt", 0.0),
+        domain_lo=list(cfg["domain"]["lo"]) + [0.0], domain_hi=list(cfg["domain"]["hi"]) + [1.0],
+        side_lo=[SIDE_CODE[walls["left"]["type"]], SIDE_CODE[walls["bottom"]["type"]], 0],
+        side_hi=[SIDE_CODE[walls["right"]["type"]], SIDE_CODE[walls["top"]["type"]], 0],
+        repulsive_d=rep.get("strength", 0.0), repulsive_r0=rep.get("r0", 0.0),
+        repulsive_n1=rep.get("exponents", [12, 6])[0], repulsive_n2=rep.get("exponents", [12, 6])[1],
+        max_density_error=cfg.get("stop", {}).get("max_density_error", 0.1),
+        reorder_every=cfg["particles"]["reorder_every"],
+    )
+    return params, arr

@@ -1,0 +1,162 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: scoursph scene
+description: >
+  A 2D SPH scene: domain, particle spacing, materials, geometry blocks filled with a material,
+  the boundary of each domain side, gravity, time stepping and output. SI units throughout.
+type: object
+additionalProperties: false
+required: [name, domain, particles, materials, blocks, walls, time]
+$defs:
+  vec2:
+    type: array
+    items: {type: number}
+    minItems: 2
+    maxItems: 2
+  wall:
+    type: object
+    additionalProperties: false
+    required: [type]
+    properties:
+      type:
+        description: >
+          no_slip: dummy particles (Morris 1997, Bui et al. 2008); free_slip: symmetric mirror ghosts;
+          repulsive: Monaghan (1994) repulsive particles; periodic: periodic images (both sides of
+          the axis); open: nothing (fluid crossing the side stops the run).
+        enum: [no_slip, free_slip, repulsive, periodic, open]
+      velocity:
+        description: wall velocity (moving lid, Couette plate) [m s-1]; particles stay in place
+        $ref: "#/$defs/vec2"
+properties:
+  name:
+    description: run name, used for output file names
+    type: string
+    pattern: "^[A-Za-z0-9_.-]+$"
+  dimension:
+    description: spatial dimension (only 2 is implemented)
+    const: 2
+  domain:
+    description: box the fluid must stay inside [m]; walls are built outside it
+    type: object
+    additionalProperties: false
+    required: [lo, hi]
+    properties:
+      lo: {$ref: "#/$defs/vec2", description: "lower corner [m]"}
+      hi: {$ref: "#/$defs/vec2", description: "upper corner [m]"}
+  particles:
+    type: object
+    additionalProperties: false
+    required: [spacing]
+    properties:
+      spacing: {type: number, exclusiveMinimum: 0, description: "initial particle spacing dx [m]"}
+      h_factor: {type: number, minimum: 1.0, maximum: 2.0, default: 1.2, description: "smoothing length h / dx [1]"}
+      reorder_every: {type: integer, minimum: 1, default: 10, description: "sort particles by cell every N steps"}
+  density:
+    description: continuity (free-surface flows) or Shepard-normalised summation (confined flows)
+    enum: [continuity, summation]
+    default: continuity
+  gravity:
+    $ref: "#/$defs/vec2"
+    description: body acceleration [m s-2]
+    default: [0.0, -9.81]
+  body_force:
+    $ref: "#/$defs/vec2"
+    description: extra body acceleration added to gravity, e.g. a pressure-gradient drive [m s-2]
+  materials:
+    type: object
+    additionalProperties: false
+    required: [water]
+    properties:
+      water:
+        type: object
+        additionalProperties: false
+        required: [density]
+        properties:
+          density: {type: number, exclusiveMinimum: 0, description: "reference density rho0 [kg m-3]"}
+          sound_speed: {type: number, exclusiveMinimum: 0, description: "numerical sound speed c0 [m s-1]"}
+          sound_speed_factor:
+            type: number
+            minimum: 1
+            default: 10
+            description: c0 / expected maximum speed when sound_speed is not given [1]
+          expected_max_speed:
+            type: number
+            exclusiveMinimum: 0
+            description: expected maximum flow speed [m s-1]; default sqrt(2 g H) of the tallest water block
+          gamma: {type: number, minimum: 1, default: 7, description: "Tait exponent [1]"}
+          background_pressure: {type: number, minimum: 0, default: 0, description: "background pressure [Pa]"}
+          viscosity: {type: number, minimum: 0, default: 0, description: "kinematic viscosity nu [m2 s-1]"}
+          artificial_viscosity:
+            type: object
+            additionalProperties: false
+            properties:
+              alpha: {type: number, minimum: 0, default: 0.1, description: "Monaghan alpha [1]"}
+              beta: {type: number, minimum: 0, default: 0.0, description: "Monaghan beta [1]"}
+          xsph: {type: number, minimum: 0, maximum: 1, default: 0, description: "XSPH epsilon [1]"}
+  blocks:
+    description: geometry filled with particles on the lattice of spacing dx; blocks must not overlap
+    type: array
+    minItems: 1
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, material, shape]
+      properties:
+        name: {type: string, description: "block name (used in error messages)"}
+        material: {enum: [water, wall], description: "phase filling the block (wall = no-slip dummy particles)"}
+        shape: {enum: [rectangle, polygon]}
+        lo: {$ref: "#/$defs/vec2", description: "rectangle lower corner [m]"}
+        hi: {$ref: "#/$defs/vec2", description: "rectangle upper corner [m]"}
+        vertices:
+          description: polygon vertices in order [m]
+          type: array
+          minItems: 3
+          items: {$ref: "#/$defs/vec2"}
+        velocity: {$ref: "#/$defs/vec2", description: "initial velocity [m s-1]"}
+        hydrostatic:
+          type: boolean
+          default: true
+          description: start water at hydrostatic density below the block's top (with gravity)
+  walls:
+    type: object
+    additionalProperties: false
+    required: [left, right, bottom, top]
+    properties:
+      left: {$ref: "#/$defs/wall"}
+      right: {$ref: "#/$defs/wall"}
+      bottom: {$ref: "#/$defs/wall"}
+      top: {$ref: "#/$defs/wall"}
+  repulsive:
+    description: Monaghan (1994) repulsive wall force D [(r0/r)^n1 - (r0/r)^n2] / r
+    type: object
+    additionalProperties: false
+    properties:
+      strength: {type: number, exclusiveMinimum: 0, description: "D [m2 s-2]; default 0.025 c0^2"}
+      r0: {type: number, exclusiveMinimum: 0, description: "cut-off [m]; default dx"}
+      exponents:
+        type: array
+        items: {type: integer, minimum: 1}
+        minItems: 2
+        maxItems: 2
+        default: [12, 6]
+  time:
+    type: object
+    additionalProperties: false
+    required: [end]
+    properties:
+      end: {type: number, exclusiveMinimum: 0, description: "end time [s]"}
+      cfl: {type: number, exclusiveMinimum: 0, maximum: 4, default: 1.0, description: "multiplier on the CFL limits [1]"}
+      dt: {type: number, exclusiveMinimum: 0, description: "fixed time step [s]; checked against the stability limit"}
+  output:
+    type: object
+    additionalProperties: false
+    properties:
+      interval: {type: number, exclusiveMinimum: 0, description: "time between frames [s]"}
+      fields:
+        description: particle fields written per frame (x, y, type, id always)
+        type: array
+        items: {enum: [x, y, vx, vy, rho, p, type, id]}
+  stop:
+    type: object
+    additionalProperties: false
+    properties:
+      max_density_error: {type: number, exclusiveMinimum: 0, default: 0.1, description: "stop when max |rho/rho0 - 1| exceeds this [1]"}

@@ -1,0 +1,182 @@
+"""`Simulation`: a scene config turned into particles and stepped by the C core."""
+from __future__ import annotations
+
+import os
+import time as _time
+from pathlib import Path
+from typing import Callable, Iterable, Mapping
+
+import numpy as np
+
+from . import _core
+from .config import config_hash, dump_config, load_config, resolve_config
+from .errors import ConfigError, ScourSphError, SimulationUnstable
+from .scene import build_scene
+
+ffi, lib = _core.ffi, _core.lib
+
+F64_FIELDS = ("x", "y", "vx", "vy", "rho", "p", "mass", "ax", "ay", "drho", "wall_nx", "wall_ny", "wall_d")
+I32_FIELDS = ("type", "id")
+SPH_EINVAL, SPH_EUNSTABLE = lib.SPH_EINVAL, lib.SPH_EUNSTABLE
+
+
+def set_threads(n: int | None) -> int:
+    """Set the engine's OpenMP thread count (None keeps it); returns the count in use."""
+    return int(lib.sph_set_threads(int(n) if n else 0))
+
+
+class Simulation:
+    """A prepared run of one scene.
+
+    ``config`` is a path to a YAML file or a mapping; ``overrides`` are ``key=value`` strings.
+    Construction validates everything (config, geometry, the time step) before any output is
+    written.  Field views returned by :meth:`field` are zero-copy and valid until the next step.
+    """
+
+    def __init__(self, config: str | os.PathLike | Mapping, overrides: Iterable[str] = (),
+                 threads: int | None = None):
+        if isinstance(config, (str, os.PathLike)):
+            cfg = load_config(config, overrides)
+        else:
+            cfg = resolve_config(config, overrides)
+        self.config = cfg
+        self.params, arrays = build_scene(cfg)
+        if threads:
+            set_threads(threads)
+        self._sim = ffi.gc(lib.sph_create(), lib.sph_destroy)
+        if self._sim == ffi.NULL:
+            raise MemoryError("sph_create failed")
+        p = ffi.new("struct sph_params *")
+        lib.sph_params_default(p)
+        for k, v in self.params.items():
+            if isinstance(v, list):
+                arr = getattr(p, k)
+                for i, x in enumerate(v):
+                    arr[i] = x
+            else:
+                setattr(p, k, v)
+        self._check(lib.sph_configure(self._sim, p), ConfigError)
+        n = len(arrays["x"])
+        has_walls = bool(np.any(arrays["type"] == 1))
+        self._check(lib.sph_alloc_particles(self._sim, n, 1 if has_walls else 0))
+        for k, v in arrays.items():
+            if k.startswith("wall_") and not has_walls:
+                continue
+            self.field(k)[:] = v
+        self._check(lib.sph_prepare(self._sim), ConfigError)
+        self.wall_time = 0.0
+
+    # -- engine access -------------------------------------------------------------------
+    def _check(self, rc: int, invalid=ScourSphError):
+        if rc == 0:
+            return
+        msg = ffi.string(lib.sph_errmsg(self._sim)).decode()
+        if rc == SPH_EUNSTABLE:
+            raise SimulationUnstable(msg)
+        raise (invalid if rc == SPH_EINVAL else ScourSphError)(msg)
+
+    def field(self, name: str) -> np.ndarray:
+        """Zero-copy view of a per-particle field of the real particles."""
+        n = int(lib.sph_count(self._sim))
+        if name in F64_FIELDS:
+            ptr = lib.sph_field_f64(self._sim, name.encode())
+            dtype, size = np.float64, 8
+        elif name in I32_FIELDS:
+            ptr = lib.sph_field_i32(self._sim, name.encode())
+            dtype, size = np.int32, 4
+        else:
+            raise KeyError(f"unknown field {name!r}; fields: {', '.join(F64_FIELDS + I32_FIELDS)}")
+        if ptr == ffi.NULL:
+            raise KeyError(f"field {name!r} is not allocated in this scene")
+        return np.frombuffer(ffi.buffer(ptr, n * size), dtype=dtype)
+
+    def __getattr__(self, name):
+        if name in F64_FIELDS or name in I32_FIELDS:
+            return self.field(name)
+        raise AttributeError(name)
+
+    @property
+    def n(self) -> int:
+        return int(lib.sph_count(self._sim))
+
+    @property
+    def time(self) -> float:
+        return float(lib.sph_time(self._sim))
+
+    @property
+    def steps(self) -> int:
+        return int(lib.sph_step_count(self._sim))
+
+    @property
+    def dt_limit(self) -> float:
+        return float(lib.sph_dt_limit(self._sim))
+
+    def diagnostics(self) -> dict:
+        d = ffi.new("struct sph_diag *")
+        lib.sph_diagnostics(self._sim, d)
+        return {k: getattr(d, k) for k in ("time", "step", "dt", "ekin", "max_rho_err", "max_speed",
+                                           "n_particles", "n_fluid")}
+
+    def step(self, n: int = 1) -> None:
+        t0 = _time.perf_counter()
+        try:
+            self._check(lib.sph_step(self._sim, int(n)))
+        finally:
+            self.wall_time += _time.perf_counter() - t0
+
+    def advance_to(self, t: float, max_steps: int = 0) -> None:
+        t0 = _time.perf_counter()
+        try:
+            self._check(lib.sph_advance_to(self._sim, float(t), int(max_steps)))
+        finally:
+            self.wall_time += _time.perf_counter() - t0
+
+    # -- running with output -------------------------------------------------------------
+    def output_path(self, out_dir: str | os.PathLike | None = None) -> Path:
+        base = Path(out_dir) if out_dir is not None else Path("results") / self.config["name"]
+        return base / f"{self.config['name']}.h5"
+
+    def run(self, until: float | None = None, out: str | os.PathLike | None = None, write: bool = True,
+            progress: Callable[[dict], None] | None = None) -> Path | None:
+        """Run to ``until`` (default time.end), writing frames every output.interval.
+
+        With ``write`` the HDF5 file (and XDMF sidecar) go to ``out`` (a directory; default
+        results/<name>/).  If the run goes unstable the last state is written as a final frame,
+        the file is closed with a status attribute saying why, and SimulationUnstable is raised.
+        """
+        t_end = float(until if until is not None else self.config["time"]["end"])
+        interval = float(self.config.get("output", {}).get("interval", t_end))
+        path = None
+        if write:
+            path = self.output_path(out)
+            path.parent.mkdir(parents=True, exist_ok=True)
+            fields = " ".join(self.config.get("output", {}).get("fields", ["vx", "vy", "rho", "p"]))
+            self._check(lib.sph_output_open(self._sim, str(path).encode(), self._config_yaml().encode(),
+                                            fields.encode()))
+            self._check(lib.sph_output_frame(self._sim))
+        k = round(self.time / interval) + 1
+        try:
+            while self.time < t_end * (1 - 1e-12):
+                target = min(k * interval, t_end)
+                while self.time < target * (1 - 1e-12):
+                    self.advance_to(target, max_steps=500)
+                    if progress:
+                        progress(dict(time=self.time, end=t_end, steps=self.steps, wall=self.wall_time))
+                k += 1
+                if write:
+                    self._check(lib.sph_output_frame(self._sim))
+        except SimulationUnstable as e:
+            if write:
+                lib.sph_output_frame(self._sim)
+                lib.sph_output_close(self._sim, f"unstable: {e}".encode())
+            raise
+        except BaseException:
+            if write:
+                lib.sph_output_close(self._sim, b"interrupted")
+            raise
+        if write:
+            self._check(lib.sph_output_close(self._sim, b"completed"))
+        return path
+
+    def _config_yaml(self) -> str:
+        return f"# config_hash: {config_hash(self.config)}\n" + dump_config(self.config)
