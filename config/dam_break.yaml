@@ -1,6 +1,6 @@
 # 2D dam break: a 0.6 m square water column collapsing in a tank (Martin & Moyce 1952, n^2 = 1).
 name: dam_break
-domain: {lo: [0.0, 0.0], hi: [2.4, 1.2]}
+domain: {lo: [0.0, 0.0], hi: [3.0, 1.2]}
 particles: {spacing: 0.01, h_factor: 1.2}
 density: continuity
 gravity: [0.0, -9.81]

@@ -17,9 +17,15 @@
  * XSPH (REF1 Eq. 4.3):          dx_i/dt = v_i - eps sum_j (m_j / rho_bar_ij) v_ij W_ij
  * Repulsive wall particles (REF3 Eq. 4.2): f = D [(r0/r)^n1 - (r0/r)^n2] x_ij / r^2, r < r0.
  * No-slip dummy walls (REF2; REF4 Eq. 38): the viscous term sees v_ij = beta (v_i - v_wall),
- *   beta = min(1.5, 1 + d_B/d_A); the wall takes the fluid particle's density and pressure,
- *   plus the hydrostatic difference p_B = p_A + rho_A g.(x_B - x_A) (Adami et al. 2012,
- *   J. Comput. Phys. 231:7057, Eq. 27, for one fluid neighbour).
+ *   beta = min(beta_max, 1 + d_B/d_A) (beta_max = 1.5 in REF2, REF4).  Each wall particle
+ *   takes the pressure of the fluid around it, kernel-averaged, plus the hydrostatic part
+ *   (REF5 Eq. 27):  p_w = [sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf] / sum_f W_wf,
+ *   and the density of that pressure from the inverse Tait equation (REF5 Eq. 28).  Taking the
+ *   pressure of each interacting fluid particle pair by pair (REF4) was tried and found
+ *   unstable in a tank at rest.  A wall pushes but never pulls: p_w >= 0, and in wall pairs
+ *   the fluid's own pressure is clipped at zero too, else tension at a free-surface front
+ *   sucks fluid through the wall.
+ * REF5 Adami, Hu & Adams (2012), J. Comput. Phys. 231:7057.
  *
  * All loops are gathers: particle i writes only its own slots, neighbours visited in cell
  * order, so results do not depend on the number of threads.
@@ -50,6 +56,47 @@ static inline void cell_xy(const struct cell_grid *g, long i, int *cx, int *cy)
     int c = g->cell_of[i];
     *cy = c / g->nx;
     *cx = c - *cy * g->nx;
+}
+
+/* Pressure of wall particle i from the fluid around it (REF5 Eq. 27, 28). */
+static void wall_pressure_one(struct sim *s, const struct kernel_cubic *k, long i)
+{
+    const struct cell_grid *g = &s->grid;
+    const double xi = s->x[i], yi = s->y[i], supp2 = s->support * s->support;
+    const double gx = s->par.gravity[0], gy = s->par.gravity[1];
+    double sw = 0.0, spw = 0.0, srw = 0.0;
+    int cx, cy;
+    cell_xy(g, i, &cx, &cy);
+    for (int dy = -1; dy <= 1; dy++) {
+        long b, e;
+        neighbour_cells_row(g, cx, cy, dy, &b, &e);
+        for (long kk = b; kk < e; kk++) {
+            long j = g->list[kk];
+            if (s->type[j] != SPH_FLUID) continue;
+            double ddx = xi - s->x[j], ddy = yi - s->y[j], r2 = ddx * ddx + ddy * ddy;
+            if (r2 >= supp2) continue;
+            double w = kernel_cubic_w(k, sqrt(r2) * k->inv_h);
+            sw += w;
+            spw += s->p[j] * w;
+            srw += s->rho[j] * (gx * ddx + gy * ddy) * w;
+        }
+    }
+    double p = sw > 0.0 ? fmax((spw + srw) / sw, 0.0) : 0.0;
+    double rho = eos_tait_density(fmax(p, s->par.p_background), s->par.rho0, s->tait_b, s->par.gamma,
+                                  s->par.p_background);
+    s->p[i] = p;
+    s->rho[i] = rho;
+    s->pr2[i] = p / (rho * rho);
+}
+
+void fluid_wcsph_wall_pressure(struct sim *s)
+{
+    struct kernel_cubic k;
+    kernel_cubic_init(&k, s->par.h, s->par.dim);
+    const long n = s->n;
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; i++)
+        if (s->type[i] == SPH_WALL) wall_pressure_one(s, &k, i);
 }
 
 static void density_one(struct sim *s, const struct kernel_cubic *k, long i)
@@ -95,6 +142,7 @@ struct rate_ctx {
     int av_on, visc_on, xsph_on, cont_on;
     double nu, gx, gy;
     double rep_d, rep_r0;
+    double beta_max;           /* cap of the no-slip extrapolation factor */
     int rep_n1, rep_n2;
 };
 
@@ -127,19 +175,12 @@ static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, lon
     const double rhoi = s->rho[i], mj = s->mass[j];
     const double r = sqrt(r2), q = r * c->k.inv_h;
     const double fw = kernel_cubic_dwdr(&c->k, q) / r; /* grad_i W_ij = fw x_ij */
-    double rhoj, pr2i = s->pr2[i], pr2j, beta = 1.0;
-    if (s->type[j] == SPH_FLUID) {
-        rhoj = s->rho[j];
-        pr2j = s->pr2[j];
-    } else { /* dummy wall: takes the fluid's density and pressure (+ hydrostatic part) */
-        double pj = s->p[i] - rhoi * (c->gx * dx + c->gy * dy);
-        rhoj = rhoi;
-        /* a wall pushes but never pulls: tension at a free-surface front would suck the
-         * fluid through the wall, so both pressures of the pair are clipped at zero */
+    const double rhoj = s->rho[j], pr2j = s->pr2[j];
+    double pr2i = s->pr2[i], beta = 1.0;
+    if (s->type[j] != SPH_FLUID) { /* dummy wall (pressure from fluid_wcsph_wall_pressure) */
         pr2i = fmax(pr2i, 0.0);
-        pr2j = fmax(pj, 0.0) / (rhoi * rhoi);
         double da = dx * s->wall_nx[j] + dy * s->wall_ny[j] - s->wall_d[j];
-        beta = da > 0.0 ? fmin(1.5, 1.0 + s->wall_d[j] / da) : 1.5; /* Eq. 38, REF4 */
+        beta = da > 0.0 ? fmin(c->beta_max, 1.0 + s->wall_d[j] / da) : c->beta_max; /* Eq. 38, REF4 */
     }
     const double vijx = s->vx[i] - s->vx[j], vijy = s->vy[i] - s->vy[j];
     const double vdotr = vijx * dx + vijy * dy;
@@ -207,6 +248,7 @@ void fluid_wcsph_rates(struct sim *s)
     c.nu = p->nu;
     c.gx = p->gravity[0];
     c.gy = p->gravity[1];
+    c.beta_max = p->wall_beta_max;
     c.rep_d = p->repulsive_d;
     c.rep_r0 = p->repulsive_r0;
     c.rep_n1 = p->repulsive_n1;

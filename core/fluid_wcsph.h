@@ -9,6 +9,9 @@ struct sim;
 /* Pressure and p/rho^2 from the Tait equation for every fluid particle and ghost. */
 void fluid_wcsph_eos(struct sim *s);
 
+/* Pressure and density of the real no-slip wall particles from the surrounding fluid. */
+void fluid_wcsph_wall_pressure(struct sim *s);
+
 /* Shepard-normalised summation density for the real fluid particles. */
 void fluid_wcsph_density_summation(struct sim *s);
 

@@ -36,6 +36,10 @@ static int evaluate_rates(struct sim *s)
         boundary_ghosts_sync(s);
     }
     fluid_wcsph_eos(s); /* ghosts carry their source's density, so their pressure matches */
+    if (s->has_walls) {
+        fluid_wcsph_wall_pressure(s);
+        boundary_ghosts_sync(s); /* a wall's image sees the image of its neighbourhood */
+    }
     fluid_wcsph_rates(s);
     return 0;
 }

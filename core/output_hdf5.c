@@ -134,6 +134,7 @@ static int write_params(hid_t file, const struct sph_params *p)
     rc |= write_num_attr(file, "side_lo", I, p->side_lo, 3);
     rc |= write_num_attr(file, "side_hi", I, p->side_hi, 3);
     rc |= write_num_attr(file, "max_density_error", D, &p->max_density_error, 1);
+    rc |= write_num_attr(file, "wall_beta_max", D, &p->wall_beta_max, 1);
     return rc;
 }
 

@@ -62,6 +62,7 @@ struct sph_params {
     double domain_hi[3];
     int side_lo[3];           /* enum sph_side for the low side of each axis */
     int side_hi[3];
+    double wall_beta_max;     /* cap of beta = 1 + d_B/d_A of no-slip dummy walls [1], 1.5 in Morris 1997 */
     double repulsive_d;       /* Monaghan (1994) strength D [m2 s-2] */
     double repulsive_r0;      /* its cut-off distance r0 [m] */
     int repulsive_n1;         /* exponents (12, 6) or (4, 2) */

@@ -40,6 +40,7 @@ void sph_params_default(struct sph_params *p)
     p->density_mode = SPH_DENSITY_CONTINUITY;
     p->cfl = 1.0;
     p->domain_hi[0] = p->domain_hi[1] = p->domain_hi[2] = 1.0;
+    p->wall_beta_max = 1.5;
     p->repulsive_n1 = 12;
     p->repulsive_n2 = 6;
     p->max_density_error = 0.1;
@@ -173,6 +174,8 @@ static int check_params(struct sim *s, const struct sph_params *p)
     if (!(p->cfl > 0 && p->cfl <= 4))
         return sim_error(s, SPH_EINVAL, "%s: cfl = %g must lie in (0, 4]", fn, p->cfl);
     if (!(p->dt_fixed >= 0)) return sim_error(s, SPH_EINVAL, "%s: dt_fixed = %g must be >= 0", fn, p->dt_fixed);
+    if (!(p->wall_beta_max >= 1))
+        return sim_error(s, SPH_EINVAL, "%s: wall_beta_max = %g must be >= 1", fn, p->wall_beta_max);
     if (!(p->max_density_error > 0))
         return sim_error(s, SPH_EINVAL, "%s: max_density_error = %g must be > 0", fn, p->max_density_error);
     if (p->reorder_every < 1)

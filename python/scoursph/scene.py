@@ -251,6 +251,7 @@ def build_scene(cfg) -> tuple[dict, dict]:
         side_hi=[SIDE_CODE[walls["right"]["type"]], SIDE_CODE[walls["top"]["type"]], 0],
         repulsive_d=rep.get("strength", 0.0), repulsive_r0=rep.get("r0", 0.0),
         repulsive_n1=rep.get("exponents", [12, 6])[0], repulsive_n2=rep.get("exponents", [12, 6])[1],
+        wall_beta_max=cfg.get("no_slip_walls", {}).get("beta_max", 1.5),
         max_density_error=cfg.get("stop", {}).get("max_density_error", 0.1),
         reorder_every=cfg["particles"]["reorder_every"],
     )

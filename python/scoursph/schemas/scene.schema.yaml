@@ -125,6 +125,19 @@ properties:
       right: {$ref: "#/$defs/wall"}
       bottom: {$ref: "#/$defs/wall"}
       top: {$ref: "#/$defs/wall"}
+  no_slip_walls:
+    description: settings of the no-slip dummy-particle walls (Morris et al. 1997; Bui et al. 2008)
+    type: object
+    additionalProperties: false
+    properties:
+      beta_max:
+        type: number
+        minimum: 1
+        default: 1.5
+        description: >
+          cap of the velocity extrapolation factor beta = 1 + d_B/d_A [1]. 1.5 as in Morris 1997 and
+          Bui 2008 guards against fluid very near the wall but lets the flow slip by about 0.3 dx;
+          a large cap (e.g. 100) gives the consistent linear extrapolation
   repulsive:
     description: Monaghan (1994) repulsive wall force D [(r0/r)^n1 - (r0/r)^n2] / r
     type: object
