@@ -7,7 +7,11 @@
  * REF4 Bui, Fukagawa, Sako & Ohno (2008), Int. J. Numer. Anal. Meth. Geomech. 32:1537.
  *
  * Continuity (REF1 Eq. 2.14):  d rho_i/dt = sum_j m_j v_ij . grad_i W_ij
- * Summation + Shepard:          rho_i = sum_j m_j W_ij / sum_j (m_j / rho_j) W_ij
+ * Summation (REF1 Eq. 2.3):     rho_i = sum_j m_j W_ij over fluid and no-slip wall particles.
+ *   (The Shepard-normalised ratio sum_j m_j W_ij / sum_j (m_j/rho_j) W_ij is not used as the
+ *   density: with equal masses and equal rho_j it returns rho_j whatever the positions, so the
+ *   fluid would never feel compression.  The scene builder instead scales the masses by the
+ *   lattice kernel sum so that the initial lattice has rho = rho0 exactly.)
  * Momentum (REF1 Eq. 3.3):      dv_i/dt = - sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
  *                                         + sum_j m_j (mu_i + mu_j) x_ij.grad_i W_ij v_ij
  *                                           / (rho_i rho_j (r_ij^2 + 0.01 h^2))   (REF2 Eq. 8)
@@ -103,7 +107,7 @@ static void density_one(struct sim *s, const struct kernel_cubic *k, long i)
 {
     const struct cell_grid *g = &s->grid;
     const double xi = s->x[i], yi = s->y[i], supp2 = s->support * s->support;
-    double num = 0.0, den = 0.0;
+    double num = 0.0;
     int cx, cy;
     cell_xy(g, i, &cx, &cy);
     for (int dy = -1; dy <= 1; dy++) {
@@ -113,12 +117,10 @@ static void density_one(struct sim *s, const struct kernel_cubic *k, long i)
             long j = g->list[kk];
             double ddx = xi - s->x[j], ddy = yi - s->y[j], r2 = ddx * ddx + ddy * ddy;
             if (r2 >= supp2 || s->type[j] == SPH_WALL_REPULSIVE) continue;
-            double w = kernel_cubic_w(k, sqrt(r2) * k->inv_h) * s->mass[j];
-            num += w;
-            den += w / s->rho[j];
+            num += kernel_cubic_w(k, sqrt(r2) * k->inv_h) * s->mass[j];
         }
     }
-    s->ax[i] = num / den; /* stash in ax (overwritten by the rates): rho is still being read */
+    s->ax[i] = num; /* stash in ax (overwritten by the rates): rho is still being read */
 }
 
 void fluid_wcsph_density_summation(struct sim *s)

@@ -12,7 +12,7 @@ void fluid_wcsph_eos(struct sim *s);
 /* Pressure and density of the real no-slip wall particles from the surrounding fluid. */
 void fluid_wcsph_wall_pressure(struct sim *s);
 
-/* Shepard-normalised summation density for the real fluid particles. */
+/* Summation density for the real fluid particles. */
 void fluid_wcsph_density_summation(struct sim *s);
 
 /* Acceleration, density rate (continuity mode) and XSPH correction of the real fluid. */

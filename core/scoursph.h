@@ -38,7 +38,7 @@ enum sph_side {
 
 enum sph_density_mode {
     SPH_DENSITY_CONTINUITY = 0,  /* d rho/dt = sum m_j v_ij . grad W_ij */
-    SPH_DENSITY_SUMMATION = 1    /* Shepard-normalised summation density */
+    SPH_DENSITY_SUMMATION = 1    /* rho_i = sum_j m_j W_ij (confined flows) */
 };
 
 /* Run parameters.  Fill with sph_params_default() and change what the scene needs. */

@@ -1,6 +1,6 @@
 /*
  * selftest.c -- standalone self-test of the C core, meant to run under AddressSanitizer and
- * UndefinedBehaviorSanitizer (`make check-asan`).  It links core/*.c directly and uses only
+ * UndefinedBehaviorSanitizer (`make check-asan`).  It links the core's C files directly and uses only
  * the public API of scoursph.h (plus the HDF5 library to read back the output).
  *
  * Sections:
@@ -8,8 +8,10 @@
  *               compact support, sign and monotonicity, dW/dr against a finite difference,
  *               grad W odd: int grad W dA = 0 and int x (x) grad W dA = -I.
  *   eos         Tait equation of state: p(rho0) = 0, B, inverse round trip.
- *   neighbours  summation density of a jittered block with varying masses and densities,
- *               compared with an O(N^2) brute-force sum over every periodic / mirror image:
+ *   neighbours  summation density rho_i = sum_j m_j W_ij (scoursph.h) of a uniform lattice in a
+ *               fully periodic box: every rho = rho0 (within 1e-3: the lattice kernel sum at
+ *               h = 1.2 dx) and all equal; then a jittered block with varying masses compared
+ *               with an O(N^2) brute-force sum over every periodic / mirror image:
  *               (a) periodic on both axes, (b) periodic on x with free-slip mirrors on y.
  *               Any neighbour missed by the cell list or the ghosts changes the result.
  *   dam break   20 x 20 water column with no-slip dummy walls, 200 steps, HDF5 + XDMF
@@ -30,6 +32,8 @@
 #include <unistd.h>
 #include <hdf5.h>
 #include "../scoursph.h"
+
+#define SELFTEST_PI 3.14159265358979323846
 
 static int n_pass, n_fail;
 
@@ -65,7 +69,7 @@ static void test_kernel_normalisation(double h)
     double sr = 0.0;
     for (int k = 0; k < nr; k++) {
         double r = (k + 0.5) * R / nr;
-        sr += sph_kernel_w(r, h, 2) * 2.0 * M_PI * r * (R / nr);
+        sr += sph_kernel_w(r, h, 2) * 2.0 * SELFTEST_PI * r * (R / nr);
     }
     CHECK(fabs(sr - 1.0) < 1e-3, "kernel: radial int W dA = %.8f for h = %g, want 1", sr, h);
     /* Cartesian midpoint rule over [-2h, 2h]^2 */
@@ -118,8 +122,8 @@ static void test_kernel_gradient(double h)
         for (int b = 0; b < nc; b++) {
             double x = -R + (a + 0.5) * d, y = -R + (b + 0.5) * d, r = sqrt(x * x + y * y);
             double f = sph_kernel_dwdr(r, h, 2) / r;
-            double fm = sph_kernel_dwdr(sqrt((-x) * (-x) + (-y) * (-y)), h, 2) / r;
-            if ((f * x) != -(fm * -x)) odd_bad++;
+            double rm = sqrt((-x) * (-x) + (-y) * (-y)), fm = sph_kernel_dwdr(rm, h, 2) / rm;
+            if (fm * -x != -(f * x) || fm * -y != -(f * y)) odd_bad++;
             gx += f * x * d * d;
             gy += f * y * d * d;
             mxx += x * f * x * d * d;
@@ -159,7 +163,10 @@ struct block {
     double *x, *y, *m, *rho; /* initial state, indexed by particle id */
 };
 
-static void block_make(struct block *b, int nx, int ny, double lo0, double lo1, double dx)
+/* nx x ny particles on the lattice lo + (i + 1/2) dx, moved by up to `jitter` dx and with
+ * masses rho0 dx^2 (1 + mass_var u), u uniform in [-1, 1). */
+static void block_make(struct block *b, int nx, int ny, double lo0, double lo1, double dx, double jitter,
+                       double mass_var)
 {
     unsigned long long st = 12345;
     b->nx = nx; b->ny = ny; b->lo[0] = lo0; b->lo[1] = lo1; b->dx = dx;
@@ -168,15 +175,13 @@ static void block_make(struct block *b, int nx, int ny, double lo0, double lo1, 
     b->y = malloc((size_t)b->n * sizeof(double));
     b->m = malloc((size_t)b->n * sizeof(double));
     b->rho = malloc((size_t)b->n * sizeof(double));
-    const double Lx = nx * dx, Ly = ny * dx;
     for (long k = 0; k < b->n; k++) {
         int i = (int)(k % nx), j = (int)(k / nx);
-        double x = lo0 + (i + 0.5 + 0.3 * lcg_uniform(&st)) * dx;
-        double y = lo1 + (j + 0.5 + 0.3 * lcg_uniform(&st)) * dx;
+        double x = lo0 + (i + 0.5 + jitter * lcg_uniform(&st)) * dx;
+        double y = lo1 + (j + 0.5 + jitter * lcg_uniform(&st)) * dx;
         b->x[k] = x; /* jitter stays within the cell, so inside [lo, hi) */
         b->y[k] = y;
-        (void)Lx; (void)Ly;
-        b->m[k] = 1000.0 * dx * dx * (1.0 + 0.05 * lcg_uniform(&st));
+        b->m[k] = 1000.0 * dx * dx * (1.0 + mass_var * lcg_uniform(&st));
         b->rho[k] = 1000.0 * (1.0 + 0.02 * lcg_uniform(&st));
     }
 }
@@ -186,14 +191,14 @@ static void block_free(struct block *b)
     free(b->x); free(b->y); free(b->m); free(b->rho);
 }
 
-/* Shepard summation density of particle i by brute force over every image of every j:
+/* Summation density sum_j m_j W_ij of particle i by brute force over every image of every j:
  * periodic shifts of +-L on periodic axes, mirrors 2 lo - y, 2 hi - y on a free-slip y axis. */
 static double brute_density(const struct block *b, long i, double h, int per_y)
 {
     const double supp2 = 4.0 * h * h;
     const double Lx = b->nx * b->dx, Ly = b->ny * b->dx;
     const double ylo = b->lo[1], yhi = b->lo[1] + Ly;
-    double num = 0.0, den = 0.0;
+    double sum = 0.0;
     for (long j = 0; j < b->n; j++)
         for (int sx = -1; sx <= 1; sx++)
             for (int iy = 0; iy < 3; iy++) {
@@ -202,11 +207,9 @@ static double brute_density(const struct block *b, long i, double h, int per_y)
                 else yj = iy == 0 ? b->y[j] : (iy == 1 ? 2 * ylo - b->y[j] : 2 * yhi - b->y[j]);
                 double ddx = b->x[i] - xj, ddy = b->y[i] - yj, r2 = ddx * ddx + ddy * ddy;
                 if (r2 >= supp2) continue;
-                double w = sph_kernel_w(sqrt(r2), h, 2) * b->m[j];
-                num += w;
-                den += w / b->rho[j];
+                sum += sph_kernel_w(sqrt(r2), h, 2) * b->m[j];
             }
-    return num / den;
+    return sum;
 }
 
 static struct sim *block_sim(const struct block *b, double h, int per_y)
@@ -218,6 +221,7 @@ static struct sim *block_sim(const struct block *b, double h, int per_y)
     p.c0 = 10.0;
     p.gravity[1] = 0.0;
     p.density_mode = SPH_DENSITY_SUMMATION;
+    p.max_density_error = 10.0; /* the jittered block is far from rho0 on purpose */
     for (int a = 0; a < 2; a++) {
         p.domain_lo[a] = b->lo[a];
         p.domain_hi[a] = b->lo[a] + (a ? b->ny : b->nx) * b->dx;
@@ -239,11 +243,33 @@ static struct sim *block_sim(const struct block *b, double h, int per_y)
     return s;
 }
 
+/* Uniform lattice, equal masses rho0 dx^2, periodic on both axes: every particle sees the
+ * same neighbourhood, so all densities must agree and equal rho0 times the lattice kernel sum
+ * (0.99976 at h = 1.2 dx). */
+static void test_neighbours_lattice(void)
+{
+    struct block b;
+    block_make(&b, 20, 20, 0.1, -0.2, 0.01, 0.0, 0.0);
+    struct sim *s = block_sim(&b, 1.2 * b.dx, 1);
+    int rc = s ? sph_prepare(s) : -1;
+    CHECK(rc == 0, "neighbours (lattice): sph_prepare = %d: %s", rc, s ? sph_errmsg(s) : "");
+    if (!rc) {
+        const double *rho = sph_field_f64(s, "rho");
+        double lo = INFINITY, hi = -INFINITY;
+        for (long k = 0; k < b.n; k++) { lo = fmin(lo, rho[k]); hi = fmax(hi, rho[k]); }
+        CHECK(fabs(lo / 1000.0 - 1.0) < 1e-3 && fabs(hi / 1000.0 - 1.0) < 1e-3,
+              "neighbours (lattice): rho in [%.6f, %.6f], want 1000 within 1e-3 relative", lo, hi);
+        CHECK((hi - lo) / hi < 1e-12, "neighbours (lattice): rho not uniform: [%.15g, %.15g]", lo, hi);
+    }
+    sph_destroy(s);
+    block_free(&b);
+}
+
 static void test_neighbours(int per_y)
 {
     const char *what = per_y ? "periodic x and y" : "periodic x, free-slip y";
     struct block b;
-    block_make(&b, 24, 16, -0.05, 0.3, 0.01);
+    block_make(&b, 24, 16, -0.05, 0.3, 0.01, 0.3, 0.05);
     const double h = 1.2 * b.dx;
     struct sim *s = block_sim(&b, h, per_y);
     if (!s) { block_free(&b); return; }
@@ -424,10 +450,10 @@ static void check_dambreak_state(struct sim *s, const struct sph_diag *d, const 
 static void test_dambreak(const char *dir)
 {
     char path[600], part[620], xdmf[600], status[64];
-    struct sph_diag d2, d1;
-    int threads = sph_set_threads(0);
+    struct sph_diag d;
+    const int threads = sph_set_threads(0);
     struct sim *s = dambreak_sim(1);
-    if (s && dambreak_run(s, dir, &d2) == 0) check_dambreak_state(s, &d2, "no-slip walls");
+    int ok = s && dambreak_run(s, dir, &d) == 0;
     snprintf(path, sizeof path, "%s/dam.h5", dir);
     snprintf(part, sizeof part, "%s/dam.h5.part", dir);
     snprintf(xdmf, sizeof xdmf, "%s/dam.xdmf", dir);
@@ -435,25 +461,26 @@ static void test_dambreak(const char *dir)
     CHECK(nfr == 5 && strcmp(status, "completed") == 0, "dam break: %s has %ld frames, status '%s'", path, nfr,
           status);
     CHECK(!file_exists(part) && file_exists(xdmf), "dam break: .part left behind or .xdmf missing");
-    /* same run on one thread: results must not depend on the thread count */
+    /* the same run on one thread: gather loops make the result independent of the thread count */
     sph_set_threads(1);
+    struct sph_diag d1;
     struct sim *s1 = dambreak_sim(1);
-    if (s1 && s && dambreak_run(s1, NULL, &d1) == 0) {
+    if (ok && s1 && dambreak_run(s1, NULL, &d1) == 0) {
         const double *xa = sph_field_f64(s, "x"), *xb = sph_field_f64(s1, "x");
+        const double *ya = sph_field_f64(s, "y"), *yb = sph_field_f64(s1, "y");
         const int *ia = sph_field_i32(s, "id"), *ib = sph_field_i32(s1, "id");
         long differ = 0;
         for (long i = 0; i < sph_count(s1); i++)
-            if (ia[i] != ib[i] || xa[i] != xb[i]) differ++;
-        (void)differ; /* s took 0.003 s more (advance_to): compare the diagnostics at step 200 */
-        CHECK(d1.ekin == d2.ekin && d1.max_rho_err == d2.max_rho_err && d1.time == d2.time,
-              "dam break: %d threads vs 1 differ (ekin %.17g vs %.17g, max_rho_err %.17g vs %.17g)", threads,
-              d2.ekin, d1.ekin, d2.max_rho_err, d1.max_rho_err);
+            if (ia[i] != ib[i] || xa[i] != xb[i] || ya[i] != yb[i]) differ++;
+        CHECK(differ == 0 && d1.ekin == d.ekin, "dam break: %d threads and 1 thread differ at %ld particles "
+              "(ekin %.17g vs %.17g)", threads, differ, d.ekin, d1.ekin);
     }
     sph_set_threads(threads);
     sph_destroy(s1);
+    if (ok) check_dambreak_state(s, &d, "no-slip walls");
     sph_destroy(s);
     s = dambreak_sim(0);
-    if (s && dambreak_run(s, NULL, &d2) == 0) check_dambreak_state(s, &d2, "free-slip sides");
+    if (s && dambreak_run(s, NULL, &d) == 0) check_dambreak_state(s, &d, "free-slip sides");
     sph_destroy(s);
     remove(path);
     remove(xdmf);
@@ -524,6 +551,7 @@ int main(void)
         test_kernel_gradient(hs[k]);
     }
     test_eos();
+    test_neighbours_lattice();
     test_neighbours(1);
     test_neighbours(0);
     test_dambreak(dir);

@@ -8,6 +8,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
+import re
 from importlib import resources
 from pathlib import Path
 from typing import Any, Iterable, Mapping
@@ -18,6 +19,21 @@ import yaml
 from .errors import ConfigError
 
 _SCHEMA = None
+
+
+class YamlLoader(yaml.SafeLoader):
+    """Safe YAML loader that reads 1e-6 as a number (YAML 1.2), not as a string (YAML 1.1)."""
+
+
+YamlLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float",
+    re.compile(r"""^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$""", re.X),
+    list("-+0123456789"),
+)
+
+
+def yaml_load(text: str):
+    return yaml.load(text, Loader=YamlLoader)
 
 
 def scene_schema() -> dict:
@@ -80,7 +96,7 @@ def apply_overrides(cfg: dict, overrides: Iterable[str]) -> dict:
                 node = node[int(p)]
             else:
                 node = node.setdefault(p, {})
-        value = yaml.safe_load(text)
+        value = yaml_load(text)
         if isinstance(node, list):
             node[int(parts[-1])] = value
         else:
@@ -153,7 +169,7 @@ def load_config(path: str | Path, overrides: Iterable[str] = ()) -> dict:
     except OSError as e:
         raise ConfigError(f"<file>: cannot read config {path}: {e.strerror}") from None
     try:
-        cfg = yaml.safe_load(text)
+        cfg = yaml_load(text)
     except yaml.YAMLError as e:
         raise ConfigError(f"<file>: {path} is not valid YAML: {e}") from None
     return resolve_config(cfg, overrides)

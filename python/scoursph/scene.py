@@ -115,6 +115,16 @@ def _edge_normals(poly, px, py):
     return nx, ny, best_d
 
 
+def lattice_kernel_sum(h_factor: float) -> float:
+    """dx^2 sum_j W(|x_j|) over an infinite square lattice of spacing dx (the lattice's
+    discrete kernel integral, 1 only in the continuum limit)."""
+    n = int(math.ceil(2.0 * h_factor)) + 1
+    i, j = np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1))
+    q = np.hypot(i, j) / h_factor
+    w = np.where(q < 1, 2 / 3 - q**2 + 0.5 * q**3, np.where(q < 2, (2 - q) ** 3 / 6, 0.0))
+    return float(15.0 / (7.0 * math.pi * h_factor**2) * w.sum())
+
+
 def _tait_density(p, rho0, c0, gamma):
     b = rho0 * c0 * c0 / gamma
     return rho0 * (1.0 + p / b) ** (1.0 / gamma)
@@ -142,6 +152,13 @@ def sound_speed(cfg) -> float:
     return float(w["sound_speed_factor"] * vmax)
 
 
+def _mass_scale(cfg) -> float:
+    """Summation density: masses rho dx^2 / S make the lattice sum give rho exactly."""
+    if cfg["density"] == "summation":
+        return lattice_kernel_sum(cfg["particles"]["h_factor"])
+    return 1.0
+
+
 def _fill_blocks(cfg, ps: ParticleSet, c0: float):
     lo = cfg["domain"]["lo"]
     hi = cfg["domain"]["hi"]
@@ -149,6 +166,7 @@ def _fill_blocks(cfg, ps: ParticleSet, c0: float):
     w = cfg["materials"]["water"]
     rho0, gamma = w["density"], w["gamma"]
     gy = cfg["gravity"][1]
+    msum = _mass_scale(cfg)
     owner = {}
     for bi, b in enumerate(cfg["blocks"]):
         poly = _polygon_of(b)
@@ -170,10 +188,10 @@ def _fill_blocks(cfg, ps: ParticleSet, c0: float):
             rho = np.full(px.shape, float(rho0))
             if b.get("hydrostatic", True) and gy < 0:
                 rho = _tait_density(rho0 * (-gy) * (poly[:, 1].max() - py), rho0, c0, gamma)
-            ps.add(px, py, vel[0], vel[1], rho, rho * dx * dx, FLUID)
+            ps.add(px, py, vel[0], vel[1], rho, rho * dx * dx / msum, FLUID)
         else:
             nx, ny, d = _edge_normals(poly, px, py)
-            ps.add(px, py, vel[0], vel[1], rho0, rho0 * dx * dx, WALL, nx, ny, d)
+            ps.add(px, py, vel[0], vel[1], rho0, rho0 * dx * dx / msum, WALL, nx, ny, d)
 
 
 def _side_walls(cfg, ps: ParticleSet):
@@ -182,7 +200,7 @@ def _side_walls(cfg, ps: ParticleSet):
     dx = cfg["particles"]["spacing"]
     h = cfg["particles"]["h_factor"] * dx
     rho0 = cfg["materials"]["water"]["density"]
-    m = rho0 * dx * dx
+    m = rho0 * dx * dx / _mass_scale(cfg)
     walls = cfg["walls"]
     nl = math.ceil(2.0 * h / dx - 1e-9)
     particle_wall = {s: walls[s]["type"] in ("no_slip", "repulsive") for s in SIDES}

@@ -1,0 +1,40 @@
+"""Lid-driven cavity at Re = 100 against Ghia, Ghia & Shin (1982).
+
+Reference: U. Ghia, K. N. Ghia, C. T. Shin (1982), J. Comput. Phys. 48:387, Tables I and II
+(Re = 100 columns), in ../shared/reference/ghia_1982_re100_{u,v}.csv: u on the vertical and v
+on the horizontal centreline.  Scene: config/validation/cavity.yaml (summation density,
+no-slip dummy walls, lid 1 m/s, nu = 0.01 m2/s, c0 = 10 U).
+
+The SPH velocity is interpolated at Ghia's stations with a Shepard-normalised kernel sum and
+averaged over the steady state (t = 10..15 L/U, 11 snapshots), which removes the particle-
+noise flicker of weakly compressible SPH.  Tolerance: max deviation < 0.05 U over the interior
+stations (the wall points are boundary conditions), as the issue asks.
+"""
+import numpy as np
+import pytest
+
+import scoursph
+
+from .reference import CONFIG, cubic_shepard, load_csv
+
+
+@pytest.mark.parametrize("spacing", [0.025, pytest.param(0.02, marks=pytest.mark.slow)])
+def test_cavity_centrelines(spacing):
+    gu, gv = load_csv("ghia_1982_re100_u.csv"), load_csv("ghia_1982_re100_v.csv")
+    iu = (gu["y"] > 0) & (gu["y"] < 1)
+    iv = (gv["x"] > 0) & (gv["x"] < 1)
+    sim = scoursph.Simulation(CONFIG / "validation" / "cavity.yaml", overrides=[f"particles.spacing={spacing}"])
+    h = sim.params["h"]
+    u_sum = np.zeros(iu.sum())
+    v_sum = np.zeros(iv.sum())
+    times = np.linspace(10.0, 15.0, 11)
+    for t in times:
+        sim.advance_to(t)
+        f = sim.type == 0
+        x, y = sim.x[f], sim.y[f]
+        u_sum += cubic_shepard(x, y, sim.vx[f], np.full(iu.sum(), 0.5), gu["y"][iu], h)
+        v_sum += cubic_shepard(x, y, sim.vy[f], gv["x"][iv], np.full(iv.sum(), 0.5), h)
+    du = np.abs(u_sum / len(times) - gu["u"][iu])
+    dv = np.abs(v_sum / len(times) - gv["v"][iv])
+    assert du.max() < 0.05, du.round(3)
+    assert dv.max() < 0.05, dv.round(3)
