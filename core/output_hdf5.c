@@ -186,7 +186,9 @@ int sph_output_open(struct sim *s, const char *path, const char *config_yaml, co
     strcat(o->xdmf, ".xdmf");
     snprintf(o->h5name, sizeof o->h5name, "%s", slash ? strrchr(path, '/') + 1 : path);
     hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-    H5Pset_libver_bounds(fapl, H5F_LIBVER_LATEST, H5F_LIBVER_LATEST);
+    /* v1.8 format: the newest one marks the file 'open for writing' in its superblock, and a
+     * killed writer never clears the mark, so readers would refuse every finished frame */
+    H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_V18);
     o->file = H5Fcreate(o->part, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
     H5Pclose(fapl);
     if (o->file < 0) {

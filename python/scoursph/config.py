@@ -89,18 +89,30 @@ def apply_overrides(cfg: dict, overrides: Iterable[str]) -> dict:
         if "=" not in item:
             raise ConfigError(f"--set {item!r}: expected key=value")
         key, text = item.split("=", 1)
-        parts = key.strip().split(".")
+        key = key.strip()
+        try:
+            value = yaml_load(text)
+        except yaml.YAMLError as e:
+            raise ConfigError(f"{key}: --set value {text!r} is not valid YAML ({e.problem})") from None
+        parts = key.split(".")
         node = cfg
-        for p in parts[:-1]:
+        for depth, p in enumerate(parts):
+            where = ".".join(parts[: depth + 1])
+            last = depth == len(parts) - 1
             if isinstance(node, list):
-                node = node[int(p)]
+                if not (p.isdigit() and int(p) < len(node)):
+                    raise ConfigError(f"{where}: --set index {p!r} is not one of 0..{len(node) - 1}")
+                if last:
+                    node[int(p)] = value
+                else:
+                    node = node[int(p)]
+            elif isinstance(node, dict):
+                if last:
+                    node[p] = value
+                else:
+                    node = node.setdefault(p, {})
             else:
-                node = node.setdefault(p, {})
-        value = yaml_load(text)
-        if isinstance(node, list):
-            node[int(parts[-1])] = value
-        else:
-            node[parts[-1]] = value
+                raise ConfigError(f"{where}: --set cannot descend into the value {node!r}")
     return cfg
 
 
@@ -110,6 +122,11 @@ def _check_semantics(cfg: dict) -> None:
         if not hi[a] > lo[a]:
             raise ConfigError(f"domain.hi: {axis} = {hi[a]} must exceed domain.lo {axis} = {lo[a]}")
     dx = cfg["particles"]["spacing"]
+    support = 2.0 * cfg["particles"]["h_factor"] * dx
+    for a, axis in enumerate("xy"):
+        if not hi[a] - lo[a] > support:
+            raise ConfigError(f"domain.hi: the domain's {axis} extent {hi[a] - lo[a]} m must exceed the kernel "
+                              f"support 2 h = {support} m")
     walls = cfg["walls"]
     for a, (s0, s1) in enumerate((("left", "right"), ("bottom", "top"))):
         p0, p1 = walls[s0]["type"] == "periodic", walls[s1]["type"] == "periodic"

@@ -63,7 +63,14 @@ class Simulation:
             if k.startswith("wall_") and not has_walls:
                 continue
             self.field(k)[:] = v
-        self._check(lib.sph_prepare(self._sim), ConfigError)
+        try:
+            self._check(lib.sph_prepare(self._sim), ConfigError)
+        except ConfigError as e:
+            key = "time.dt: " if "dt_fixed" in str(e) else ""
+            raise ConfigError(f"{key}{e}") from None
+        except SimulationUnstable as e:
+            raise ConfigError(f"<initial state>: {e} (check materials.water.sound_speed and "
+                              f"stop.max_density_error)") from None
         self.wall_time = 0.0
 
     # -- engine access -------------------------------------------------------------------
@@ -168,7 +175,7 @@ class Simulation:
         except SimulationUnstable as e:
             if write:
                 lib.sph_output_frame(self._sim)
-                lib.sph_output_close(self._sim, f"unstable: {e}".encode())
+                lib.sph_output_close(self._sim, str(e).encode())
             raise
         except BaseException:
             if write:

@@ -1,0 +1,49 @@
+"""Scene builders shared by the scoursph tests (imported as `scenes`; conftest.py puts tests/
+on sys.path).
+
+Scenes are built as plain config dicts (config/schemas/scene.schema.yaml) so each test sees
+exactly the geometry it checks; only tests of the shipped file read config/dam_break.yaml.
+"""
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+DAM_BREAK_YAML = REPO / "config" / "dam_break.yaml"
+SIDES = ("left", "right", "bottom", "top")
+
+
+def box_scene(*, walls="periodic", density="summation", lo=(0.0, 0.0), hi=(0.2, 0.1), spacing=0.01,
+              gravity=(0.0, 0.0), blocks=None, sound_speed=20.0, end=0.1, **water):
+    """A box filled with water (or with ``blocks``); ``walls`` is one type or a dict per side."""
+    if isinstance(walls, str):
+        walls = {s: walls for s in SIDES}
+    if blocks is None:
+        blocks = [dict(name="water", material="water", shape="rectangle", lo=list(lo), hi=list(hi))]
+    return dict(
+        name="box",
+        domain=dict(lo=list(lo), hi=list(hi)),
+        particles=dict(spacing=spacing),
+        density=density,
+        gravity=list(gravity),
+        materials=dict(water=dict(density=1000.0, sound_speed=sound_speed, **water)),
+        blocks=copy.deepcopy(blocks),
+        walls={s: dict(type=walls[s]) for s in SIDES},
+        time=dict(end=end),
+    )
+
+
+def tank_scene(spacing=0.05, end=0.1, interval=0.05):
+    """A small dam break of our own (independent of the shipped file's geometry)."""
+    return dict(
+        name="tank",
+        domain=dict(lo=[0.0, 0.0], hi=[1.0, 0.5]),
+        particles=dict(spacing=spacing),
+        materials=dict(water=dict(density=1000.0)),
+        blocks=[dict(name="column", material="water", shape="rectangle", lo=[0.0, 0.0], hi=[0.3, 0.3])],
+        walls=dict(left=dict(type="no_slip"), right=dict(type="no_slip"), bottom=dict(type="no_slip"),
+                   top=dict(type="open")),
+        time=dict(end=end),
+        output=dict(interval=interval),
+    )

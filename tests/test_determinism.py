@@ -1,0 +1,55 @@
+"""Results do not depend on the number of OpenMP threads (fluid_wcsph.c: every loop is a
+gather over neighbours in cell order; reductions are max or serial)."""
+import numpy as np
+import pytest
+
+import scoursph
+from scoursph.simulation import set_threads
+
+from scenes import DAM_BREAK_YAML, box_scene
+
+FIELDS = ("x", "y", "vx", "vy", "rho", "p")
+
+
+def run_with(threads, cfg, steps):
+    assert set_threads(threads) == threads
+    sim = scoursph.Simulation(cfg)
+    sim.step(steps)
+    state = {k: sim.field(k).copy() for k in FIELDS + ("id", "type")}
+    state["time"], state["diag"] = sim.time, sim.diagnostics()
+    return state
+
+
+def assert_identical(a, b):
+    for k in FIELDS + ("id", "type"):
+        assert np.array_equal(a[k], b[k]), f"{k} differs between 1 and 2 threads"
+    assert a["time"] == b["time"]
+    assert a["diag"] == b["diag"]
+
+
+def dam_break():
+    # the shipped dam break at spacing 0.02: 30 x 30 water column, no-slip dummy walls
+    return scoursph.load_config(DAM_BREAK_YAML, ["particles.spacing=0.02"])
+
+
+def periodic_summation():
+    # summation density, periodic on x, mirrors on y, gravity and shearing blocks
+    blocks = [
+        dict(name="a", material="water", shape="rectangle", lo=[0.0, 0.0], hi=[0.2, 0.1], velocity=[0.5, 0.1]),
+        dict(name="b", material="water", shape="rectangle", lo=[0.2, 0.0], hi=[0.4, 0.1], velocity=[-0.5, 0.0]),
+        dict(name="c", material="water", shape="rectangle", lo=[0.0, 0.1], hi=[0.4, 0.2], velocity=[0.0, -0.2]),
+    ]
+    return box_scene(hi=(0.4, 0.2), blocks=blocks, gravity=(0.0, -9.81),
+                     walls=dict(left="periodic", right="periodic", bottom="free_slip", top="free_slip"))
+
+
+@pytest.mark.parametrize("scene, steps", [(dam_break, 300), (periodic_summation, 300)],
+                         ids=["dam_break", "periodic_summation"])
+def test_one_and_two_threads_agree_bitwise(restore_threads, scene, steps):
+    one = run_with(1, scene(), steps)
+    two = run_with(2, scene(), steps)
+    assert one["diag"]["step"] == steps
+    # the run went somewhere: particles moved and were reordered
+    assert one["diag"]["max_speed"] > 0.1
+    assert not np.array_equal(one["id"], np.sort(one["id"]))
+    assert_identical(one, two)
