@@ -31,15 +31,20 @@
  *   sucks fluid through the wall.
  * REF5 Adami, Hu & Adams (2012), J. Comput. Phys. 231:7057.
  *
- * All loops are gathers: particle i writes only its own slots, neighbours visited in cell
- * order, so results do not depend on the number of threads.
+ * Data layout: every rate evaluation first packs what a pair needs of each particle (position,
+ * velocity, density, p/rho^2, mass, kind) into one 64-byte record per particle, in cell order
+ * (`struct pair_data`), so a neighbour row is one contiguous run of records.  All loops are
+ * gathers: particle i writes only its own slots and visits its neighbours in cell order, so
+ * results do not depend on the number of threads.
  */
 #include <math.h>
+#include <stdlib.h>
 #include "sim.h"
 #include "kernel_cubic.h"
 #include "eos_tait.h"
 #include "fluid_wcsph.h"
 
+/* Pressure of the stored density, p/rho^2 (for output and the pair records). */
 void fluid_wcsph_eos(struct sim *s)
 {
     const long nall = s->n + s->n_ghost;
@@ -54,86 +59,123 @@ void fluid_wcsph_eos(struct sim *s)
     }
 }
 
-/* Cell coordinates of particle i. */
-static inline void cell_xy(const struct cell_grid *g, long i, int *cx, int *cy)
+int fluid_wcsph_pack(struct sim *s)
 {
-    int c = g->cell_of[i];
-    *cy = c / g->nx;
-    *cx = c - *cy * g->nx;
+    const long nall = s->n + s->n_ghost;
+    if (nall > s->pd_cap) {
+        long cap = nall + nall / 4 + 64;
+        free(s->pd);
+        s->pd = malloc((size_t)cap * sizeof *s->pd);
+        if (!s->pd) {
+            s->pd_cap = 0;
+            return sim_error(s, SPH_ENOMEM, "fluid_wcsph_pack: out of memory for %ld pair records", cap);
+        }
+        s->pd_cap = cap;
+    }
+    const double rho0 = s->par.rho0, b = s->tait_b, gam = s->par.gamma, pb = s->par.p_background;
+    const long *list = s->grid.list;
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < nall; k++) {
+        long j = list[k];
+        struct pair_data *d = &s->pd[k];
+        d->x = s->x[j];
+        d->y = s->y[j];
+        d->vx = s->vx[j];
+        d->vy = s->vy[j];
+        d->rho = s->rho[j];
+        d->m = s->mass[j];
+        d->type = s->type[j];
+        d->idx = (int)j;
+        if (d->type == SPH_FLUID) { /* Tait equation of state */
+            double p = eos_tait_pressure(d->rho, rho0, b, gam, pb);
+            s->p[j] = p;
+            d->pr2 = p / (d->rho * d->rho);
+        } else {
+            d->pr2 = 0.0;
+        }
+    }
+    return 0;
 }
 
-/* Pressure of wall particle i from the fluid around it (REF5 Eq. 27, 28). */
-static void wall_pressure_one(struct sim *s, const struct kernel_cubic *k, long i)
+/* Range of pair records in row dy around the cell of record k. */
+static inline void row_of(const struct cell_grid *g, long k, int dy, long *b, long *e)
 {
-    const struct cell_grid *g = &s->grid;
-    const double xi = s->x[i], yi = s->y[i], supp2 = s->support * s->support;
+    int c = g->cell_of[g->list[k]];
+    int cy = c / g->nx;
+    neighbour_cells_row(g, c - cy * g->nx, cy, dy, b, e);
+}
+
+/* Pressure of the wall record kw from the fluid around it (REF5 Eq. 27, 28). */
+static void wall_pressure_one(struct sim *s, const struct kernel_cubic *k, long kw)
+{
+    const struct pair_data *pd = s->pd;
+    const double xi = pd[kw].x, yi = pd[kw].y, supp2 = s->support * s->support;
     const double gx = s->par.gravity[0], gy = s->par.gravity[1];
     double sw = 0.0, spw = 0.0, srw = 0.0;
-    int cx, cy;
-    cell_xy(g, i, &cx, &cy);
     for (int dy = -1; dy <= 1; dy++) {
         long b, e;
-        neighbour_cells_row(g, cx, cy, dy, &b, &e);
+        row_of(&s->grid, kw, dy, &b, &e);
         for (long kk = b; kk < e; kk++) {
-            long j = g->list[kk];
-            if (s->type[j] != SPH_FLUID) continue;
-            double ddx = xi - s->x[j], ddy = yi - s->y[j], r2 = ddx * ddx + ddy * ddy;
+            const struct pair_data *q = &pd[kk];
+            if (q->type != SPH_FLUID) continue;
+            double ddx = xi - q->x, ddy = yi - q->y, r2 = ddx * ddx + ddy * ddy;
             if (r2 >= supp2) continue;
             double w = kernel_cubic_w(k, sqrt(r2) * k->inv_h);
+            double p = q->pr2 * q->rho * q->rho;
             sw += w;
-            spw += s->p[j] * w;
-            srw += s->rho[j] * (gx * ddx + gy * ddy) * w;
+            spw += p * w;
+            srw += q->rho * (gx * ddx + gy * ddy) * w;
         }
     }
     double p = sw > 0.0 ? fmax((spw + srw) / sw, 0.0) : 0.0;
     double rho = eos_tait_density(fmax(p, s->par.p_background), s->par.rho0, s->tait_b, s->par.gamma,
                                   s->par.p_background);
-    s->p[i] = p;
-    s->rho[i] = rho;
-    s->pr2[i] = p / (rho * rho);
+    long j = pd[kw].idx;
+    s->p[j] = p;
+    s->rho[j] = rho;
+    s->pd[kw].rho = rho;
+    s->pd[kw].pr2 = p / (rho * rho);
 }
 
 void fluid_wcsph_wall_pressure(struct sim *s)
 {
     struct kernel_cubic k;
     kernel_cubic_init(&k, s->par.h, s->par.dim);
-    const long n = s->n;
+    const long nall = s->n + s->n_ghost;
+    /* two passes so no record is read while another thread writes it */
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; i++)
-        if (s->type[i] == SPH_WALL) wall_pressure_one(s, &k, i);
+    for (long kw = 0; kw < nall; kw++)
+        if (s->pd[kw].type == SPH_WALL) wall_pressure_one(s, &k, kw);
 }
 
-static void density_one(struct sim *s, const struct kernel_cubic *k, long i)
+static double density_one(const struct sim *s, const struct kernel_cubic *k, long ki)
 {
-    const struct cell_grid *g = &s->grid;
-    const double xi = s->x[i], yi = s->y[i], supp2 = s->support * s->support;
+    const struct pair_data *pd = s->pd;
+    const double xi = pd[ki].x, yi = pd[ki].y, supp2 = s->support * s->support;
     double num = 0.0;
-    int cx, cy;
-    cell_xy(g, i, &cx, &cy);
     for (int dy = -1; dy <= 1; dy++) {
         long b, e;
-        neighbour_cells_row(g, cx, cy, dy, &b, &e);
+        row_of(&s->grid, ki, dy, &b, &e);
         for (long kk = b; kk < e; kk++) {
-            long j = g->list[kk];
-            double ddx = xi - s->x[j], ddy = yi - s->y[j], r2 = ddx * ddx + ddy * ddy;
-            if (r2 >= supp2 || s->type[j] == SPH_WALL_REPULSIVE) continue;
-            num += kernel_cubic_w(k, sqrt(r2) * k->inv_h) * s->mass[j];
+            const struct pair_data *q = &pd[kk];
+            double ddx = xi - q->x, ddy = yi - q->y, r2 = ddx * ddx + ddy * ddy;
+            if (r2 >= supp2 || q->type == SPH_WALL_REPULSIVE) continue;
+            num += kernel_cubic_w(k, sqrt(r2) * k->inv_h) * q->m;
         }
     }
-    s->ax[i] = num; /* stash in ax (overwritten by the rates): rho is still being read */
+    return num;
 }
 
 void fluid_wcsph_density_summation(struct sim *s)
 {
     struct kernel_cubic k;
     kernel_cubic_init(&k, s->par.h, s->par.dim);
-    const long n = s->n;
+    const long nall = s->n + s->n_ghost;
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; i++)
-        if (s->type[i] == SPH_FLUID) density_one(s, &k, i);
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; i++)
-        if (s->type[i] == SPH_FLUID) s->rho[i] = s->ax[i];
+    for (long ki = 0; ki < nall; ki++) {
+        long i = s->pd[ki].idx;
+        if (i < s->n && s->pd[ki].type == SPH_FLUID) s->rho[i] = density_one(s, &k, ki);
+    }
 }
 
 /* Constants of the rate loop, derived once per call. */
@@ -144,7 +186,7 @@ struct rate_ctx {
     int av_on, visc_on, xsph_on, cont_on;
     double nu, gx, gy;
     double rep_d, rep_r0;
-    double beta_max;           /* cap of the no-slip extrapolation factor */
+    double beta_max;            /* cap of the no-slip extrapolation factor */
     int rep_n1, rep_n2;
 };
 
@@ -170,24 +212,24 @@ static inline void repulsive_pair(const struct rate_ctx *c, double dx, double dy
 /* Accumulated rates of one particle. */
 struct rate_acc { double ax, ay, drho, xsx, xsy; };
 
-/* Pair terms between fluid i and neighbour j (fluid or dummy wall); see the file header. */
-static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, long i, long j,
-                              double dx, double dy, double r2, struct rate_acc *acc)
+/* Pair terms between fluid record a and neighbour record q (fluid or dummy wall). */
+static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, const struct pair_data *a,
+                              const struct pair_data *q, double dx, double dy, double r2, struct rate_acc *acc)
 {
-    const double rhoi = s->rho[i], mj = s->mass[j];
-    const double r = sqrt(r2), q = r * c->k.inv_h;
-    const double fw = kernel_cubic_dwdr(&c->k, q) / r; /* grad_i W_ij = fw x_ij */
-    const double rhoj = s->rho[j], pr2j = s->pr2[j];
-    double pr2i = s->pr2[i], beta = 1.0;
-    if (s->type[j] != SPH_FLUID) { /* dummy wall (pressure from fluid_wcsph_wall_pressure) */
+    const double rhoi = a->rho, rhoj = q->rho, mj = q->m;
+    const double r = sqrt(r2), qq = r * c->k.inv_h;
+    const double fw = kernel_cubic_dwdr(&c->k, qq) / r; /* grad_i W_ij = fw x_ij */
+    double pr2i = a->pr2, beta = 1.0;
+    if (q->type != SPH_FLUID) { /* dummy wall (pressure from fluid_wcsph_wall_pressure) */
         pr2i = fmax(pr2i, 0.0);
+        long j = q->idx;
         double da = dx * s->wall_nx[j] + dy * s->wall_ny[j] - s->wall_d[j];
         beta = da > 0.0 ? fmin(c->beta_max, 1.0 + s->wall_d[j] / da) : c->beta_max; /* Eq. 38, REF4 */
     }
-    const double vijx = s->vx[i] - s->vx[j], vijy = s->vy[i] - s->vy[j];
+    const double vijx = a->vx - q->vx, vijy = a->vy - q->vy;
     const double vdotr = vijx * dx + vijy * dy;
     if (c->cont_on) acc->drho += mj * vdotr * fw;
-    double f = pr2i + pr2j;
+    double f = pr2i + q->pr2;
     if (c->av_on && vdotr < 0.0) {
         double phi = c->h * vdotr / (r2 + c->eta2);
         f += (-c->alpha_c0 * phi + c->beta_av * phi * phi) / (0.5 * (rhoi + rhoj));
@@ -199,31 +241,30 @@ static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, lon
         acc->ax += v * vijx;
         acc->ay += v * vijy;
     }
-    if (c->xsph_on && s->type[j] == SPH_FLUID) {
-        double w = kernel_cubic_w(&c->k, q) * mj / (0.5 * (rhoi + rhoj));
+    if (c->xsph_on && q->type == SPH_FLUID) {
+        double w = kernel_cubic_w(&c->k, qq) * mj / (0.5 * (rhoi + rhoj));
         acc->xsx -= w * vijx;
         acc->xsy -= w * vijy;
     }
 }
 
-static void rates_one(struct sim *s, const struct rate_ctx *c, long i)
+static void rates_one(struct sim *s, const struct rate_ctx *c, long ki)
 {
-    const struct cell_grid *g = &s->grid;
-    const double xi = s->x[i], yi = s->y[i];
+    const struct pair_data *pd = s->pd, *a = &pd[ki];
+    const double xi = a->x, yi = a->y;
     struct rate_acc acc = { 0, 0, 0, 0, 0 };
-    int cx, cy;
-    cell_xy(g, i, &cx, &cy);
     for (int dy = -1; dy <= 1; dy++) {
         long b, e;
-        neighbour_cells_row(g, cx, cy, dy, &b, &e);
+        row_of(&s->grid, ki, dy, &b, &e);
         for (long kk = b; kk < e; kk++) {
-            long j = g->list[kk];
-            double ddx = xi - s->x[j], ddy = yi - s->y[j], r2 = ddx * ddx + ddy * ddy;
-            if (r2 >= c->supp2 || j == i || r2 == 0.0) continue;
-            if (s->type[j] == SPH_WALL_REPULSIVE) repulsive_pair(c, ddx, ddy, r2, &acc.ax, &acc.ay);
-            else fluid_pair(s, c, i, j, ddx, ddy, r2, &acc);
+            const struct pair_data *q = &pd[kk];
+            double ddx = xi - q->x, ddy = yi - q->y, r2 = ddx * ddx + ddy * ddy;
+            if (r2 >= c->supp2 || r2 == 0.0) continue; /* r2 == 0: the particle itself */
+            if (q->type == SPH_WALL_REPULSIVE) repulsive_pair(c, ddx, ddy, r2, &acc.ax, &acc.ay);
+            else fluid_pair(s, c, a, q, ddx, ddy, r2, &acc);
         }
     }
+    long i = a->idx;
     s->ax[i] = acc.ax + c->gx;
     s->ay[i] = acc.ay + c->gy;
     if (c->cont_on) s->drho[i] = acc.drho;
@@ -255,8 +296,8 @@ void fluid_wcsph_rates(struct sim *s)
     c.rep_r0 = p->repulsive_r0;
     c.rep_n1 = p->repulsive_n1;
     c.rep_n2 = p->repulsive_n2;
-    const long n = s->n;
+    const long nall = s->n + s->n_ghost, n = s->n;
 #pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; i++)
-        if (s->type[i] == SPH_FLUID) rates_one(s, &c, i);
+    for (long ki = 0; ki < nall; ki++)
+        if (s->pd[ki].type == SPH_FLUID && s->pd[ki].idx < n) rates_one(s, &c, ki);
 }

@@ -31,15 +31,15 @@ static int evaluate_rates(struct sim *s)
                          "evaluate_rates: particle id %d (type %d) at (%g, %g) is outside the search grid "
                          "at t = %g s, step %ld", s->id[b], s->type[b], s->x[b], s->y[b], s->t, s->step);
     }
+    if ((rc = fluid_wcsph_pack(s))) return rc;
     if (s->par.density_mode == SPH_DENSITY_SUMMATION) {
         fluid_wcsph_density_summation(s);
         boundary_ghosts_sync(s);
+        if ((rc = fluid_wcsph_pack(s))) return rc;
     }
-    fluid_wcsph_eos(s); /* ghosts carry their source's density, so their pressure matches */
-    if (s->has_walls) {
-        fluid_wcsph_wall_pressure(s);
-        boundary_ghosts_sync(s); /* a wall's image sees the image of its neighbourhood */
-    }
+    /* ghosts carry their source's density, so their pressure matches; wall images have their
+     * own (mirrored) neighbourhood, so every wall record gets its pressure directly */
+    if (s->has_walls) fluid_wcsph_wall_pressure(s);
     fluid_wcsph_rates(s);
     return 0;
 }

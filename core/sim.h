@@ -18,6 +18,15 @@
 
 struct sph_output; /* output_hdf5.c */
 
+/* What a pair interaction reads of a particle, packed in cell order (one cache line). */
+struct pair_data {
+    double x, y, vx, vy, rho;
+    double pr2;      /* p / rho^2 [Pa m6 kg-2] */
+    double m;        /* mass [kg] */
+    int type;        /* enum sph_kind */
+    int idx;         /* slot of the particle in the field arrays */
+};
+
 struct sim {
     struct sph_params par;
     int configured, prepared;
@@ -52,6 +61,8 @@ struct sim {
     int *ghost_flip;         /* bit 0: vx negated, bit 1: vy negated */
 
     struct cell_grid grid;
+    struct pair_data *pd;    /* pair records in cell order (fluid_wcsph_pack) */
+    long pd_cap;
 
     /* time */
     double t, dt, dt_prev;
