@@ -218,20 +218,22 @@ static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, con
 {
     const double rhoi = a->rho, rhoj = q->rho, mj = q->m;
     const double r = sqrt(r2), qq = r * c->k.inv_h;
-    const double fw = kernel_cubic_dwdr(&c->k, qq) / r; /* grad_i W_ij = fw x_ij */
+    double wij, fw; /* W_ij and grad_i W_ij = fw x_ij */
+    kernel_cubic_w_grad(&c->k, qq, 1.0 / r, &wij, &fw);
     double pr2i = a->pr2, beta = 1.0;
     if (q->type != SPH_FLUID) { /* dummy wall (pressure from fluid_wcsph_wall_pressure) */
-        pr2i = fmax(pr2i, 0.0);
+        pr2i = pr2i > 0.0 ? pr2i : 0.0;
         long j = q->idx;
         double da = dx * s->wall_nx[j] + dy * s->wall_ny[j] - s->wall_d[j];
-        beta = da > 0.0 ? fmin(c->beta_max, 1.0 + s->wall_d[j] / da) : c->beta_max; /* Eq. 38, REF4 */
+        beta = da > 0.0 ? 1.0 + s->wall_d[j] / da : c->beta_max; /* Eq. 38, REF4 */
+        beta = beta < c->beta_max ? beta : c->beta_max;
     }
     const double vijx = a->vx - q->vx, vijy = a->vy - q->vy;
     const double vdotr = vijx * dx + vijy * dy;
     if (c->cont_on) acc->drho += mj * vdotr * fw;
     double f = pr2i + q->pr2;
-    if (c->av_on && vdotr < 0.0) {
-        double phi = c->h * vdotr / (r2 + c->eta2);
+    if (c->av_on) { /* only approaching pairs: phi = 0 when v_ij . x_ij >= 0 (no branch) */
+        double phi = c->h * (vdotr < 0.0 ? vdotr : 0.0) / (r2 + c->eta2);
         f += (-c->alpha_c0 * phi + c->beta_av * phi * phi) / (0.5 * (rhoi + rhoj));
     }
     acc->ax -= mj * f * fw * dx;
@@ -242,10 +244,26 @@ static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, con
         acc->ay += v * vijy;
     }
     if (c->xsph_on && q->type == SPH_FLUID) {
-        double w = kernel_cubic_w(&c->k, qq) * mj / (0.5 * (rhoi + rhoj));
+        double w = wij * mj / (0.5 * (rhoi + rhoj));
         acc->xsx -= w * vijx;
         acc->xsy -= w * vijy;
     }
+}
+
+#define HIT_CHUNK 256
+
+/* Records of [b, e) within the kernel support of (xi, yi), excluding r = 0 (the particle
+ * itself), written without branches so the support test costs no mispredictions. */
+static inline int gather_hits(const struct pair_data *pd, long b, long e, double xi, double yi, double supp2,
+                              int *hit)
+{
+    int nh = 0;
+    for (long kk = b; kk < e; kk++) {
+        double ddx = xi - pd[kk].x, ddy = yi - pd[kk].y, r2 = ddx * ddx + ddy * ddy;
+        hit[nh] = (int)(kk - b);
+        nh += (r2 < supp2) & (r2 > 0.0);
+    }
+    return nh;
 }
 
 static void rates_one(struct sim *s, const struct rate_ctx *c, long ki)
@@ -253,15 +271,19 @@ static void rates_one(struct sim *s, const struct rate_ctx *c, long ki)
     const struct pair_data *pd = s->pd, *a = &pd[ki];
     const double xi = a->x, yi = a->y;
     struct rate_acc acc = { 0, 0, 0, 0, 0 };
+    int hit[HIT_CHUNK];
     for (int dy = -1; dy <= 1; dy++) {
-        long b, e;
-        row_of(&s->grid, ki, dy, &b, &e);
-        for (long kk = b; kk < e; kk++) {
-            const struct pair_data *q = &pd[kk];
-            double ddx = xi - q->x, ddy = yi - q->y, r2 = ddx * ddx + ddy * ddy;
-            if (r2 >= c->supp2 || r2 == 0.0) continue; /* r2 == 0: the particle itself */
-            if (q->type == SPH_WALL_REPULSIVE) repulsive_pair(c, ddx, ddy, r2, &acc.ax, &acc.ay);
-            else fluid_pair(s, c, a, q, ddx, ddy, r2, &acc);
+        long b0, e;
+        row_of(&s->grid, ki, dy, &b0, &e);
+        for (long b = b0; b < e; b += HIT_CHUNK) {
+            long ee = e - b > HIT_CHUNK ? b + HIT_CHUNK : e;
+            int nh = gather_hits(pd, b, ee, xi, yi, c->supp2, hit);
+            for (int h = 0; h < nh; h++) {
+                const struct pair_data *q = &pd[b + hit[h]];
+                double ddx = xi - q->x, ddy = yi - q->y, r2 = ddx * ddx + ddy * ddy;
+                if (q->type == SPH_WALL_REPULSIVE) repulsive_pair(c, ddx, ddy, r2, &acc.ax, &acc.ay);
+                else fluid_pair(s, c, a, q, ddx, ddy, r2, &acc);
+            }
         }
     }
     long i = a->idx;

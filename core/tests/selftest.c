@@ -1,7 +1,7 @@
 /*
  * selftest.c -- standalone self-test of the C core, meant to run under AddressSanitizer and
- * UndefinedBehaviorSanitizer (`make check-asan`).  It links the core's C files directly and uses only
- * the public API of scoursph.h (plus the HDF5 library to read back the output).
+ * UndefinedBehaviorSanitizer (`make check-asan`).  It is linked with the core's C files and
+ * uses only the public API of scoursph.h (plus the HDF5 library to read the output back).
  *
  * Sections:
  *   kernel      cubic spline: int W dA = 1 over the plane (radial and Cartesian quadrature),
