@@ -183,7 +183,6 @@ struct rate_ctx {
     struct kernel_cubic k;
     double supp2, h, eta2;      /* eta2 = 0.01 h^2 */
     double alpha_c0, beta_av;   /* artificial viscosity */
-    int av_on, visc_on, xsph_on, cont_on;
     double nu, gx, gy;
     double rep_d, rep_r0;
     double beta_max;            /* cap of the no-slip extrapolation factor */
@@ -209,12 +208,17 @@ static inline void repulsive_pair(const struct rate_ctx *c, double dx, double dy
     *ayi += f * dy;
 }
 
+/* Which terms are on; rates_one is compiled once per combination (RATE_VARIANT), so the
+ * pair loop carries no test of switched-off terms. */
+enum { RATE_CONT = 1, RATE_AV = 2, RATE_VISC = 4, RATE_XSPH = 8 };
+
 /* Accumulated rates of one particle. */
 struct rate_acc { double ax, ay, drho, xsx, xsy; };
 
 /* Pair terms between fluid record a and neighbour record q (fluid or dummy wall). */
 static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, const struct pair_data *a,
-                              const struct pair_data *q, double dx, double dy, double r2, struct rate_acc *acc)
+                              const struct pair_data *q, double dx, double dy, double r2, struct rate_acc *acc,
+                              const int fl)
 {
     const double rhoi = a->rho, rhoj = q->rho, mj = q->m;
     const double r = sqrt(r2), qq = r * c->k.inv_h;
@@ -230,20 +234,20 @@ static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, con
     }
     const double vijx = a->vx - q->vx, vijy = a->vy - q->vy;
     const double vdotr = vijx * dx + vijy * dy;
-    if (c->cont_on) acc->drho += mj * vdotr * fw;
+    if (fl & RATE_CONT) acc->drho += mj * vdotr * fw;
     double f = pr2i + q->pr2;
-    if (c->av_on) { /* only approaching pairs: phi = 0 when v_ij . x_ij >= 0 (no branch) */
+    if (fl & RATE_AV) { /* only approaching pairs: phi = 0 when v_ij . x_ij >= 0 (no branch) */
         double phi = c->h * (vdotr < 0.0 ? vdotr : 0.0) / (r2 + c->eta2);
         f += (-c->alpha_c0 * phi + c->beta_av * phi * phi) / (0.5 * (rhoi + rhoj));
     }
     acc->ax -= mj * f * fw * dx;
     acc->ay -= mj * f * fw * dy;
-    if (c->visc_on) { /* mu = rho nu, REF2 Eq. 8 */
+    if (fl & RATE_VISC) { /* mu = rho nu, REF2 Eq. 8 */
         double v = mj * c->nu * (rhoi + rhoj) / (rhoi * rhoj) * r2 * fw / (r2 + c->eta2) * beta;
         acc->ax += v * vijx;
         acc->ay += v * vijy;
     }
-    if (c->xsph_on && q->type == SPH_FLUID) {
+    if ((fl & RATE_XSPH) && q->type == SPH_FLUID) {
         double w = wij * mj / (0.5 * (rhoi + rhoj));
         acc->xsx -= w * vijx;
         acc->xsy -= w * vijy;
@@ -266,7 +270,8 @@ static inline int gather_hits(const struct pair_data *pd, long b, long e, double
     return nh;
 }
 
-static void rates_one(struct sim *s, const struct rate_ctx *c, long ki)
+static inline __attribute__((always_inline)) void rates_one(struct sim *s, const struct rate_ctx *c, long ki,
+                                                            const int fl)
 {
     const struct pair_data *pd = s->pd, *a = &pd[ki];
     const double xi = a->x, yi = a->y;
@@ -282,19 +287,37 @@ static void rates_one(struct sim *s, const struct rate_ctx *c, long ki)
                 const struct pair_data *q = &pd[b + hit[h]];
                 double ddx = xi - q->x, ddy = yi - q->y, r2 = ddx * ddx + ddy * ddy;
                 if (q->type == SPH_WALL_REPULSIVE) repulsive_pair(c, ddx, ddy, r2, &acc.ax, &acc.ay);
-                else fluid_pair(s, c, a, q, ddx, ddy, r2, &acc);
+                else fluid_pair(s, c, a, q, ddx, ddy, r2, &acc, fl);
             }
         }
     }
     long i = a->idx;
     s->ax[i] = acc.ax + c->gx;
     s->ay[i] = acc.ay + c->gy;
-    if (c->cont_on) s->drho[i] = acc.drho;
-    if (c->xsph_on) {
+    if (fl & RATE_CONT) s->drho[i] = acc.drho;
+    if (fl & RATE_XSPH) {
         s->xsx[i] = s->par.xsph_eps * acc.xsx;
         s->xsy[i] = s->par.xsph_eps * acc.xsy;
     }
 }
+
+#define RATE_VARIANT(F)                                                                     \
+    static void rates_all_##F(struct sim *s, const struct rate_ctx *c)                      \
+    {                                                                                       \
+        const long nall = s->n + s->n_ghost, n = s->n;                                      \
+        _Pragma("omp parallel for schedule(static)")                                        \
+        for (long ki = 0; ki < nall; ki++)                                                  \
+            if (s->pd[ki].type == SPH_FLUID && s->pd[ki].idx < n) rates_one(s, c, ki, F);  \
+    }
+RATE_VARIANT(0) RATE_VARIANT(1) RATE_VARIANT(2) RATE_VARIANT(3) RATE_VARIANT(4) RATE_VARIANT(5)
+RATE_VARIANT(6) RATE_VARIANT(7) RATE_VARIANT(8) RATE_VARIANT(9) RATE_VARIANT(10) RATE_VARIANT(11)
+RATE_VARIANT(12) RATE_VARIANT(13) RATE_VARIANT(14) RATE_VARIANT(15)
+#undef RATE_VARIANT
+
+static void (*const rate_variants[16])(struct sim *, const struct rate_ctx *) = {
+    rates_all_0, rates_all_1, rates_all_2, rates_all_3, rates_all_4, rates_all_5, rates_all_6, rates_all_7,
+    rates_all_8, rates_all_9, rates_all_10, rates_all_11, rates_all_12, rates_all_13, rates_all_14, rates_all_15,
+};
 
 void fluid_wcsph_rates(struct sim *s)
 {
@@ -306,10 +329,6 @@ void fluid_wcsph_rates(struct sim *s)
     c.eta2 = 0.01 * p->h * p->h;
     c.alpha_c0 = p->av_alpha * p->c0;
     c.beta_av = p->av_beta;
-    c.av_on = p->av_alpha > 0.0 || p->av_beta > 0.0;
-    c.visc_on = p->nu > 0.0;
-    c.xsph_on = p->xsph_eps > 0.0;
-    c.cont_on = p->density_mode == SPH_DENSITY_CONTINUITY;
     c.nu = p->nu;
     c.gx = p->gravity[0];
     c.gy = p->gravity[1];
@@ -318,8 +337,8 @@ void fluid_wcsph_rates(struct sim *s)
     c.rep_r0 = p->repulsive_r0;
     c.rep_n1 = p->repulsive_n1;
     c.rep_n2 = p->repulsive_n2;
-    const long nall = s->n + s->n_ghost, n = s->n;
-#pragma omp parallel for schedule(static)
-    for (long ki = 0; ki < nall; ki++)
-        if (s->pd[ki].type == SPH_FLUID && s->pd[ki].idx < n) rates_one(s, &c, ki);
+    const int fl = (p->density_mode == SPH_DENSITY_CONTINUITY ? RATE_CONT : 0) |
+                   (p->av_alpha > 0.0 || p->av_beta > 0.0 ? RATE_AV : 0) | (p->nu > 0.0 ? RATE_VISC : 0) |
+                   (p->xsph_eps > 0.0 ? RATE_XSPH : 0);
+    rate_variants[fl](s, &c);
 }

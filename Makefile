@@ -1,0 +1,54 @@
+# scoursph -- top-level tasks.  Quick start: `make demo` (dam break + figure), `make test`.
+# Every target that needs Python first runs scripts/bootstrap.sh (quick once done).
+
+PY        := .venv/bin/python
+REF_CSV   ?= ../shared/reference/martin_moyce_1952_front.csv
+DEMO_OUT  ?= results/dam_break
+BENCH_ARGS ?=
+ASAN_DETECT_LEAKS ?= 1
+
+ifeq ($(origin CC),default)
+CC := gcc
+endif
+HDF5_CFLAGS = $(shell pkg-config --cflags hdf5)
+HDF5_LIBS   = $(shell pkg-config --libs hdf5)
+comma := ,
+HDF5_RPATH  = $(patsubst -L%,-Wl$(comma)-rpath$(comma)%,$(filter -L%,$(HDF5_LIBS)))
+ASAN_FLAGS := -std=c99 -g -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fopenmp -Wall -Wextra
+SELFTEST  := core/build/selftest
+CORE_SRC  := $(wildcard core/*.c)
+CORE_HDR  := $(wildcard core/*.h)
+
+.PHONY: all setup demo test bench check-asan clean distclean
+
+all: demo
+
+setup:
+	bash scripts/bootstrap.sh
+
+demo: setup
+	$(PY) -m scoursph run config/dam_break.yaml --out $(DEMO_OUT)
+	$(PY) -m scoursph.plots $(DEMO_OUT)/dam_break.h5 $(REF_CSV) $(DEMO_OUT)/front.png
+
+test: setup
+	$(PY) -m pytest -q tests
+
+bench: setup
+	$(PY) -m scoursph bench $(BENCH_ARGS)
+
+# The C core and its self-test under AddressSanitizer + UndefinedBehaviorSanitizer.
+# UBSan findings are made fatal at run time (halt_on_error), so they fail the check.
+check-asan: setup $(SELFTEST)
+	OMP_NUM_THREADS=2 OMP_WAIT_POLICY=$${OMP_WAIT_POLICY:-PASSIVE} ASAN_OPTIONS=detect_leaks=$(ASAN_DETECT_LEAKS) \
+	    UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ./$(SELFTEST)
+
+$(SELFTEST): $(CORE_SRC) $(CORE_HDR) core/tests/selftest.c
+	@mkdir -p $(@D)
+	$(CC) $(ASAN_FLAGS) -Icore $(HDF5_CFLAGS) -o $@ core/tests/selftest.c $(CORE_SRC) $(HDF5_LIBS) $(HDF5_RPATH) -lm
+
+clean:
+	rm -rf core/build build python/scoursph/_core.c python/scoursph/_core*.so results/dam_break results/bench
+	rm -f .venv/.scoursph-bootstrap
+
+distclean: clean
+	rm -rf .venv python/*.egg-info .pytest_cache .hypothesis

@@ -1,0 +1,86 @@
+"""Reductions of runs to the quantities the validation cases compare.
+
+Dam break (Martin & Moyce 1952, square column n^2 = 1): the surge front z is the largest
+distance of a fluid particle from the back wall, scaled as Z = z / a and T = t sqrt(g / a)
+with a the initial column width.
+"""
+from __future__ import annotations
+
+import math
+import os
+from pathlib import Path
+from typing import Mapping
+
+import numpy as np
+
+from .reader import Run, open_run
+
+FLUID = 0
+
+
+def front_position(x: np.ndarray, kind: np.ndarray) -> float:
+    """Largest x of the fluid particles (kind == 0) [m]."""
+    xf = np.asarray(x)[np.asarray(kind) == FLUID]
+    return float(xf.max()) if xf.size else math.nan
+
+
+def dambreak_scales(cfg: Mapping) -> tuple[float, float, float]:
+    """(a, g, x_wall) of a dam-break config: the width of the first water block [m], the
+    magnitude of gravity [m s-2] and the x of the back wall (domain.lo x) [m]."""
+    water = [b for b in cfg.get("blocks", []) if b.get("material") == "water"]
+    if not water:
+        raise ValueError("dam break: the config has no water block")
+    b = water[0]
+    if b.get("shape") == "rectangle":
+        xs = [b["lo"][0], b["hi"][0]]
+    else:
+        xs = [v[0] for v in b["vertices"]]
+    x_wall = float(cfg["domain"]["lo"][0])
+    a = max(xs) - x_wall
+    g = math.hypot(*cfg.get("gravity", [0.0, -9.81]))
+    return float(a), float(g), x_wall
+
+
+def dambreak_front(run: Run | str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
+    """Surge front of a dam-break run, one value per frame: (T, Z) with T = t sqrt(g/a) and
+    Z = (x_front - x_wall) / a, both dimensionless; a, g and x_wall from the run's config."""
+    if not isinstance(run, Run):
+        run = open_run(run)
+    a, g, x_wall = dambreak_scales(run.config)
+    T = np.empty(len(run))
+    Z = np.empty(len(run))
+    for k, fr in enumerate(run.frames()):
+        T[k] = fr.attrs["time"] * math.sqrt(g / a)
+        Z[k] = (front_position(fr["x"].values, fr["type"].values) - x_wall) / a
+    return T, Z
+
+
+def load_front_reference(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarray]:
+    """(T, Z) columns of a reference CSV: '#' comment lines, a header naming the columns
+    (T and Z among them), then comma-separated numbers."""
+    lines = [ln.strip() for ln in Path(path).read_text().splitlines()]
+    lines = [ln for ln in lines if ln and not ln.startswith("#")]
+    if not lines:
+        raise ValueError(f"{path}: no header line")
+    header = [c.strip() for c in lines[0].split(",")]
+    if "T" not in header or "Z" not in header:
+        raise ValueError(f"{path}: header {lines[0]!r} has no T and Z columns")
+    rows = np.array([[float(v) for v in ln.split(",")] for ln in lines[1:]], float).reshape(-1, len(header))
+    return rows[:, header.index("T")], rows[:, header.index("Z")]
+
+
+def front_error(T: np.ndarray, Z: np.ndarray, ref_T: np.ndarray, ref_Z: np.ndarray,
+                t_min: float = 0.5, t_max: float = 2.5) -> float:
+    """Largest relative error |Z - Z_ref(T)| / Z_ref(T) over the simulated samples with
+    t_min <= T <= t_max; the reference is interpolated linearly, with the initial point
+    (T, Z) = (0, 1) added. NaN when no sample falls in the window."""
+    T, Z = np.asarray(T, float), np.asarray(Z, float)
+    rt = np.concatenate([[0.0], ref_T])
+    rz = np.concatenate([[1.0], ref_Z])
+    order = np.argsort(rt)
+    rt, rz = rt[order], rz[order]
+    sel = (T >= t_min) & (T <= t_max) & (T <= rt[-1])
+    if not sel.any():
+        return math.nan
+    zr = np.interp(T[sel], rt, rz)
+    return float(np.max(np.abs(Z[sel] - zr) / zr))

@@ -1,0 +1,178 @@
+"""Dam-break benchmark: speed (particle-steps/s) and accuracy (front vs Martin & Moyce 1952).
+
+For each size (fluid particle count N, spacing a / sqrt(N) for the a = 0.6 m column of
+config/dam_break.yaml) and thread count, the first ``window`` simulated seconds are timed with
+output off.  Particle-steps/s counts every real particle (fluid + wall) per step, over the wall
+time of the stepping alone (``Simulation.wall_time``), as the speed peers in
+shared/peers/README.md do.  Then, on 2 threads, each size runs to T = t sqrt(g/a) = 2.5 and
+the front Z = z/a, sampled every 0.05 in T, is compared with the reference: the largest
+relative error over 0.5 <= T <= 2.5 is reported with the wall time of that run.
+"""
+from __future__ import annotations
+
+import datetime as _dt
+import json
+import math
+import os
+import platform
+import subprocess
+from pathlib import Path
+from typing import Callable, Sequence
+
+import numpy as np
+
+from .analysis import dambreak_scales, front_error, front_position, load_front_reference
+from .config import load_config
+from .errors import SimulationUnstable
+from .simulation import Simulation, set_threads
+
+SIZES = (3600, 14400, 57600)
+QUICK_SIZES = SIZES[:2]
+FULL_THREADS = 2
+T_SAMPLE = 0.05          # front sampling interval in T
+ERR_WINDOW = (0.5, 2.5)  # T range of the error norm
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def _find(path: str | os.PathLike | None, default: str) -> Path:
+    """A given path as is; the default relative to the working directory, else to the repository."""
+    if path is not None:
+        return Path(path)
+    p = Path(default)
+    return p if p.exists() else REPO / default
+
+
+def spacing_for(n_fluid: int, width: float) -> float:
+    """Spacing that fills a square column of the given width with about n_fluid particles."""
+    return round(width / math.sqrt(n_fluid), 12)
+
+
+def _make(config: Path, dx: float, threads: int) -> Simulation:
+    return Simulation(config, overrides=[f"particles.spacing={dx!r}"], threads=threads)
+
+
+def time_window(config: Path, dx: float, threads: int, window: float) -> dict:
+    """Step the first `window` seconds without output; speed of the stepping."""
+    sim = _make(config, dx, threads)
+    n_fluid = int(sim.diagnostics()["n_fluid"])
+    status = "ok"
+    try:
+        sim.advance_to(window)
+    except SimulationUnstable as e:
+        status = f"unstable: {e}"
+    wall = sim.wall_time
+    return dict(spacing=dx, threads=set_threads(None), particles=sim.n, fluid=n_fluid, steps=sim.steps,
+                sim_time=sim.time, wall_s=wall, particle_steps_per_s=sim.n * sim.steps / wall if wall else None,
+                status=status)
+
+
+def full_run(config: Path, dx: float, t_end_T: float, ref: tuple | None) -> dict:
+    """Run to T = t_end_T on FULL_THREADS threads, sampling the front; error vs the reference."""
+    sim = _make(config, dx, FULL_THREADS)
+    a, g, x_wall = dambreak_scales(sim.config)
+    scale = math.sqrt(g / a)
+    n_fluid = int(sim.diagnostics()["n_fluid"])
+    Ts, Zs = [], []
+    status = "ok"
+    for T in np.arange(0.0, t_end_T + 1e-9, T_SAMPLE):
+        try:
+            if T > 0:
+                sim.advance_to(T / scale)
+        except SimulationUnstable as e:
+            status = f"unstable: {e}"
+            break
+        Ts.append(sim.time * scale)
+        Zs.append((front_position(sim.x, sim.type) - x_wall) / a)
+    err = front_error(np.array(Ts), np.array(Zs), *ref, *ERR_WINDOW) if ref else None
+    return dict(spacing=dx, threads=FULL_THREADS, particles=sim.n, fluid=n_fluid, steps=sim.steps,
+                T_end=Ts[-1] if Ts else 0.0, wall_s=sim.wall_time,
+                particle_steps_per_s=sim.n * sim.steps / sim.wall_time if sim.wall_time else None,
+                max_rel_front_error=err, error_window_T=list(ERR_WINDOW), status=status,
+                front=dict(T=[round(t, 6) for t in Ts], Z=[round(z, 6) for z in Zs]))
+
+
+def _load_average() -> list | None:
+    """1, 5 and 15 minute load averages: other work on the cores skews the timings."""
+    return [round(x, 2) for x in os.getloadavg()] if hasattr(os, "getloadavg") else None
+
+
+def _machine() -> dict:
+    info = dict(platform=platform.platform(), python=platform.python_version(), cpus=os.cpu_count(),
+                omp_num_threads=os.environ.get("OMP_NUM_THREADS"), omp_wait_policy=os.environ.get("OMP_WAIT_POLICY"))
+    try:
+        info["git_commit"] = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO, capture_output=True,
+                                            text=True, timeout=5).stdout.strip() or None
+    except (OSError, subprocess.SubprocessError):
+        info["git_commit"] = None
+    return info
+
+
+def run_bench(sizes: Sequence[int] | None = None, threads: Sequence[int] = (1, 2), quick: bool = False,
+              config: str | os.PathLike | None = None, ref_csv: str | os.PathLike | None = None,
+              window: float = 0.1, t_full: float = 2.5, log: Callable[[str], None] = lambda m: None,
+              partial: Callable[[dict], None] | None = None) -> dict:
+    """Timing runs for every (size, threads) and a full accuracy run per size (see module doc).
+    ``partial`` is called with the result so far after every run (to save long benchmarks)."""
+    config = _find(config, "config/dam_break.yaml")
+    ref_path = _find(ref_csv, "../shared/reference/martin_moyce_1952_front.csv")
+    ref = load_front_reference(ref_path) if ref_path.exists() else None
+    if ref is None:
+        log(f"bench: reference {ref_path} not found; front errors are not computed")
+    sizes = list(sizes) if sizes else list(QUICK_SIZES if quick else SIZES)
+    width, _, _ = dambreak_scales(load_config(config))
+    result = dict(benchmark="dam_break", config=str(config), reference=str(ref_path) if ref else None,
+                  window_s=window, column_width_m=width, T_full=t_full,
+                  date=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+                  machine=dict(_machine(), load_average_start=_load_average()), timing=[], full=[])
+    before = set_threads(None)
+    try:
+        for n in sizes:
+            dx = spacing_for(n, width)
+            for nt in threads:
+                log(f"bench: timing N = {n} (dx = {dx:g} m) on {nt} thread(s), first {window:g} s")
+                result["timing"].append(dict(size=n, **time_window(config, dx, nt, window)))
+                if partial:
+                    partial(result)
+        for n in sizes:
+            dx = spacing_for(n, width)
+            log(f"bench: full run N = {n} (dx = {dx:g} m) to T = {t_full:g} on {FULL_THREADS} threads")
+            result["full"].append(dict(size=n, **full_run(config, dx, t_full, ref)))
+            if partial:
+                partial(result)
+    finally:
+        set_threads(before)
+    result["machine"]["load_average_end"] = _load_average()
+    return result
+
+
+def format_table(result: dict) -> str:
+    rows = [f"dam break, output off, first {result['window_s']:g} s simulated "
+            f"(particles = fluid + wall; particle-steps/s over the stepping wall time)",
+            f"{'fluid':>7} {'dx [m]':>8} {'particles':>9} {'threads':>7} {'steps':>6} {'wall [s]':>9} "
+            f"{'particle-steps/s':>16}"]
+    for r in result["timing"]:
+        pss = r["particle_steps_per_s"]
+        rows.append(f"{r['fluid']:>7} {r['spacing']:>8g} {r['particles']:>9} {r['threads']:>7} {r['steps']:>6} "
+                    f"{r['wall_s']:>9.2f} {pss / 1e6 if pss else float('nan'):>14.2f} M"
+                    + ("" if r["status"] == "ok" else f"  ({r['status']})"))
+    rows.append("")
+    lo, hi = ERR_WINDOW
+    rows.append(f"full runs to T = {result['T_full']:g} on {FULL_THREADS} threads: front vs Martin & Moyce (1952)")
+    rows.append(f"{'fluid':>7} {'dx [m]':>8} {'particles':>9} {'steps':>6} {'wall [s]':>9} "
+                f"{'particle-steps/s':>16} {f'max rel err {lo:g}<=T<={hi:g}':>24}")
+    for r in result["full"]:
+        err = r["max_rel_front_error"]
+        e = f"{100 * err:.2f} %" if err is not None and err == err else "n/a"
+        pss = r["particle_steps_per_s"]
+        rows.append(f"{r['fluid']:>7} {r['spacing']:>8g} {r['particles']:>9} {r['steps']:>6} {r['wall_s']:>9.2f} "
+                    f"{pss / 1e6 if pss else float('nan'):>14.2f} M {e:>24}"
+                    + ("" if r["status"] == "ok" else f"  ({r['status']})"))
+    return "\n".join(rows)
+
+
+def write_json(result: dict, path: str | os.PathLike) -> Path:
+    p = Path(path)
+    p.parent.mkdir(parents=True, exist_ok=True)
+    p.write_text(json.dumps(result, indent=1) + "\n")
+    return p

@@ -1,0 +1,161 @@
+"""Command line: ``scoursph run CONFIG`` and ``scoursph bench`` (also ``python -m scoursph``).
+
+Exit codes: 0 done; 1 engine or I/O error; 2 config error; 3 the run went unstable (the output
+file is closed with the last state as its final frame); 130 interrupted.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+from .errors import ConfigError, ScourSphError, SimulationUnstable
+
+LOG_EVERY_S = 2.0  # plain progress lines (not a terminal): at most one per this many wall seconds
+
+
+def _clock(seconds: float) -> str:
+    if seconds != seconds or seconds == float("inf"):
+        return "--:--"
+    s = int(round(seconds))
+    return f"{s // 3600}:{s % 3600 // 60:02d}:{s % 60:02d}" if s >= 3600 else f"{s // 60}:{s % 60:02d}"
+
+
+class Progress:
+    """Progress of a run: a bar redrawn in place on a terminal, else a log line every 2 s."""
+
+    def __init__(self, stream=None, tty: bool | None = None, width: int = 28):
+        self.stream = stream or sys.stderr
+        self.tty = self.stream.isatty() if tty is None else tty
+        self.width = width
+        self.t_start = time.perf_counter()
+        self.last_log = -float("inf")
+        self.drawn = False
+
+    def line(self, st: dict) -> str:
+        t, end, steps = st["time"], st["end"], st["steps"]
+        elapsed = time.perf_counter() - self.t_start
+        frac = min(max(t / end, 0.0), 1.0) if end > 0 else 1.0
+        rate = steps / elapsed if elapsed > 0 else 0.0
+        eta = elapsed * (1.0 - frac) / frac if frac > 0 else float("inf")
+        text = f"t = {t:.4g} / {end:.4g} s  {100 * frac:5.1f} %  {rate:7.0f} steps/s  ETA {_clock(eta)}"
+        if self.tty:
+            n = int(round(frac * self.width))
+            text = "[" + "#" * n + "." * (self.width - n) + "] " + text
+        return text
+
+    def __call__(self, st: dict) -> None:
+        now = time.perf_counter()
+        if self.tty:
+            self.stream.write("\r" + self.line(st) + "\033[K")
+            self.drawn = True
+        elif now - self.last_log >= LOG_EVERY_S or st["time"] >= st["end"]:
+            self.stream.write(self.line(st) + "\n")
+            self.last_log = now
+        self.stream.flush()
+
+    def finish(self) -> None:
+        if self.tty and self.drawn:
+            self.stream.write("\n")
+            self.stream.flush()
+            self.drawn = False
+
+
+def cmd_run(args) -> int:
+    from .simulation import Simulation
+
+    t0 = time.perf_counter()
+    try:
+        sim = Simulation(args.config, overrides=args.set or (), threads=args.threads)
+    except ConfigError as e:
+        print(f"config error: {e}", file=sys.stderr)
+        return 2
+    path = sim.output_path(args.out)
+    print(f"{sim.config['name']}: {sim.n} particles ({int(sim.diagnostics()['n_fluid'])} fluid), "
+          f"end time {sim.config['time']['end']:g} s, output {path}", file=sys.stderr)
+    progress = Progress()
+    try:
+        sim.run(out=args.out, progress=progress)
+    except SimulationUnstable as e:
+        progress.finish()
+        print(f"simulation unstable: {e}", file=sys.stderr)
+        print(f"the last frame (the state when it stopped) is in {path}", file=sys.stderr)
+        return 3
+    except ConfigError as e:
+        progress.finish()
+        print(f"config error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        progress.finish()
+        print(f"interrupted at t = {sim.time:.6g} s; the frames so far are in {path}", file=sys.stderr)
+        return 130
+    except ScourSphError as e:
+        progress.finish()
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+    progress.finish()
+    wall = time.perf_counter() - t0
+    rate = sim.n * sim.steps / sim.wall_time if sim.wall_time > 0 else float("nan")
+    print(f"output: {path}")
+    print(f"wall time: {wall:.2f} s ({sim.wall_time:.2f} s stepping), steps: {sim.steps}, "
+          f"particle-steps/s: {rate:.3g}")
+    return 0
+
+
+def cmd_bench(args) -> int:
+    from . import bench
+
+    try:
+        result = bench.run_bench(sizes=args.sizes, threads=args.threads, quick=args.quick,
+                                 config=args.config, ref_csv=args.ref, window=args.window,
+                                 t_full=args.t_full, log=lambda m: print(m, file=sys.stderr, flush=True),
+                                 partial=lambda res: bench.write_json(res, args.json))
+    except ConfigError as e:
+        print(f"config error: {e}", file=sys.stderr)
+        return 2
+    print(bench.format_table(result))
+    out = bench.write_json(result, args.json)
+    print(f"json: {out}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="scoursph", description="SPH engine and study pipeline.")
+    sub = ap.add_subparsers(dest="command", required=True)
+
+    r = sub.add_parser("run", help="run one scene config, writing HDF5 + XDMF output",
+                       description="Run a scene config. Output: DIR/<name>.h5 (DIR/<name>.h5.part while "
+                                   "running) and DIR/<name>.xdmf; DIR defaults to results/<name>.")
+    r.add_argument("config", metavar="CONFIG", help="scene YAML (schema: python/scoursph/schemas/scene.schema.yaml)")
+    r.add_argument("--out", metavar="DIR", help="output directory (default results/<name>)")
+    r.add_argument("--set", metavar="KEY=VALUE", nargs="+", action="extend",
+                   help="override a config key, dotted path, value parsed as YAML (e.g. particles.spacing=0.02)")
+    r.add_argument("--threads", type=int, metavar="N", help="OpenMP threads (default: OMP_NUM_THREADS or all cores)")
+    r.set_defaults(func=cmd_run)
+
+    b = sub.add_parser("bench", help="dam-break speed and accuracy benchmark",
+                       description="Dam break (config/dam_break.yaml) at several resolutions, output off: "
+                                   "particle-steps/s per thread count over a fixed simulated window, and on "
+                                   "2 threads a full run to T = 2.5 with the front error vs Martin & Moyce.")
+    b.add_argument("--sizes", type=int, nargs="+", metavar="N_FLUID",
+                   help="fluid particle counts (spacing 0.6 m / sqrt(N)); default 3600 14400 57600")
+    b.add_argument("--threads", type=int, nargs="+", metavar="N", default=[1, 2], help="thread counts (default 1 2)")
+    b.add_argument("--json", metavar="PATH", default="results/bench/bench.json", help="JSON output")
+    b.add_argument("--quick", action="store_true", help="only the two smallest sizes (no 57,600-particle runs)")
+    b.add_argument("--config", metavar="YAML", help="dam-break config (default config/dam_break.yaml)")
+    b.add_argument("--ref", metavar="CSV", help="Martin & Moyce front data "
+                                                "(default ../shared/reference/martin_moyce_1952_front.csv)")
+    b.add_argument("--window", type=float, default=0.1, metavar="S", help="simulated seconds timed (default 0.1)")
+    b.add_argument("--t-full", type=float, default=2.5, metavar="T", help="end of the full run in T = t sqrt(g/a)")
+    b.set_defaults(func=cmd_bench)
+    return ap
+
+
+def main(argv=None) -> int:
+    args = build_parser().parse_args(argv)
+    return args.func(args)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

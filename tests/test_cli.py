@@ -1,0 +1,119 @@
+"""Command line (cli.py), dam-break reductions (analysis.py), the figure (plots.py) and the
+benchmark driver (bench.py), on scenes small enough to run in seconds."""
+import io
+import json
+import math
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import yaml
+
+import scoursph
+from scoursph import analysis, bench, cli
+from scoursph.plots import plot_dambreak_front
+
+from scenes import DAM_BREAK_YAML, REPO, tank_scene
+
+REF_CSV = REPO.parent / "shared" / "reference" / "martin_moyce_1952_front.csv"
+
+
+@pytest.fixture
+def tank_yaml(tmp_path):
+    p = tmp_path / "tank.yaml"
+    p.write_text(yaml.safe_dump(tank_scene(spacing=0.05, end=0.1, interval=0.05)))
+    return p
+
+
+def run_cli(*args, cwd=None):
+    return subprocess.run([sys.executable, "-m", "scoursph", *map(str, args)], capture_output=True, text=True,
+                          cwd=cwd, timeout=300, stdin=subprocess.DEVNULL)
+
+
+def test_run_writes_output_and_summary(tank_yaml, tmp_path):
+    out = tmp_path / "out"
+    r = run_cli("run", tank_yaml, "--out", out, "--set", "time.end=0.05", "--threads", "1")
+    assert r.returncode == 0, r.stderr
+    h5 = out / "tank.h5"
+    assert f"output: {h5}" in r.stdout
+    assert "steps:" in r.stdout and "particle-steps/s:" in r.stdout
+    run = scoursph.open_run(h5)
+    assert run.complete and run.times[-1] == pytest.approx(0.05)
+    assert (out / "tank.xdmf").exists() and not (out / "tank.h5.part").exists()
+
+
+def test_config_error_exits_2(tank_yaml, tmp_path):
+    r = run_cli("run", tank_yaml, "--out", tmp_path, "--set", "particles.spacing=-1")
+    assert r.returncode == 2
+    assert r.stderr.startswith("config error: particles.spacing")
+    assert not list(tmp_path.glob("*.h5*"))
+
+
+def test_unstable_exits_3_and_names_the_file(tank_yaml, tmp_path):
+    # a sound speed of 2 m/s for a 0.3 m column: the collapse compresses the water > 10 %
+    r = run_cli("run", tank_yaml, "--out", tmp_path, "--set", "blocks.0.hydrostatic=false",
+                "materials.water.sound_speed=2")
+    assert r.returncode == 3, r.stderr
+    h5 = tmp_path / "tank.h5"
+    assert "unstable" in r.stderr and str(h5) in r.stderr
+    run = scoursph.open_run(h5)
+    assert run.attrs["status"].startswith("unstable")
+
+
+def test_progress_terminal_and_log_lines():
+    st = dict(time=0.25, end=1.0, steps=100, wall=1.0)
+    tty = io.StringIO()
+    p = cli.Progress(stream=tty, tty=True)
+    p(st)
+    p(dict(st, time=0.5))
+    p.finish()
+    text = tty.getvalue()
+    assert text.count("\r") == 2 and text.endswith("\n")
+    assert "[" in text and "50.0 %" in text and "steps/s" in text and "ETA" in text
+    log = io.StringIO()
+    p = cli.Progress(stream=log, tty=False)
+    for k in range(50):  # many updates within 2 s: one line, plus the final one
+        p(dict(st, time=0.01 * k))
+    p(dict(st, time=1.0))
+    lines = log.getvalue().splitlines()
+    assert len(lines) == 2 and "\r" not in log.getvalue() and "100.0 %" in lines[-1]
+
+
+def test_front_error_and_reference():
+    T, Z = analysis.load_front_reference(REF_CSV)
+    assert len(T) == 20 and T[0] == pytest.approx(0.43) and Z[-1] == pytest.approx(5.0)
+    assert analysis.front_error(T, Z, T, Z) == 0.0
+    # 10 % ahead everywhere -> 0.1; samples outside 0.5 <= T <= 2.5 are ignored
+    Ts = np.linspace(0.0, 3.0, 61)
+    Zr = np.interp(Ts, np.r_[0.0, T], np.r_[1.0, Z])
+    Zs = np.where((Ts >= 0.5) & (Ts <= 2.5), 1.1 * Zr, 9.0)
+    assert analysis.front_error(Ts, Zs, T, Z) == pytest.approx(0.1)
+    assert math.isnan(analysis.front_error([0.1], [1.0], T, Z))
+
+
+def test_dambreak_front_of_a_run(tmp_path):
+    sim = scoursph.Simulation(DAM_BREAK_YAML, overrides=["particles.spacing=0.04", "time.end=0.1",
+                                                         "output.interval=0.05"])
+    path = sim.run(out=tmp_path)
+    T, Z = analysis.dambreak_front(path)
+    a, g = 0.6, 9.81
+    assert len(T) == 3 and T == pytest.approx(np.array([0.0, 0.05, 0.1]) * math.sqrt(g / a))
+    x = sim.x[sim.type == 0]
+    assert Z[-1] == pytest.approx(x.max() / a)
+    assert Z[0] == pytest.approx((0.6 - 0.02) / a) and np.all(np.diff(Z) >= 0)
+    png = plot_dambreak_front(path, REF_CSV, tmp_path / "front.png")
+    assert png.stat().st_size > 10_000
+
+
+def test_bench_small(tmp_path):
+    res = bench.run_bench(sizes=[400], threads=[1], config=DAM_BREAK_YAML, ref_csv=REF_CSV, window=0.01,
+                          t_full=0.6)
+    (t,), (f,) = res["timing"], res["full"]
+    assert t["fluid"] == 400 and t["spacing"] == pytest.approx(0.03) and t["particles"] > 400
+    assert t["steps"] > 0 and t["particle_steps_per_s"] == pytest.approx(t["particles"] * t["steps"] / t["wall_s"])
+    assert f["threads"] == 2 and f["T_end"] == pytest.approx(0.6) and 0 <= f["max_rel_front_error"] < 1
+    table = bench.format_table(res)
+    assert "particle-steps/s" in table and "max rel err" in table
+    out = bench.write_json(res, tmp_path / "b.json")
+    assert json.loads(out.read_text())["timing"][0]["fluid"] == 400
