@@ -237,8 +237,9 @@ static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, con
     if (fl & RATE_CONT) acc->drho += mj * vdotr * fw;
     double f = pr2i + q->pr2;
     if (fl & RATE_AV) { /* only approaching pairs: phi = 0 when v_ij . x_ij >= 0 (no branch) */
-        double phi = c->h * (vdotr < 0.0 ? vdotr : 0.0) / (r2 + c->eta2);
-        f += (-c->alpha_c0 * phi + c->beta_av * phi * phi) / (0.5 * (rhoi + rhoj));
+        double rbar = 0.5 * (rhoi + rhoj);
+        double phi_rbar = c->h * (vdotr < 0.0 ? vdotr : 0.0) / ((r2 + c->eta2) * rbar); /* phi / rho_bar */
+        f += phi_rbar * (-c->alpha_c0 + c->beta_av * phi_rbar * rbar);                   /* one division */
     }
     acc->ax -= mj * f * fw * dx;
     acc->ay -= mj * f * fw * dy;

@@ -243,9 +243,13 @@ static int append_diag(hid_t ds, const struct out_field *f, long row, double v)
     return st < 0 ? -1 : 0;
 }
 
-/* Rewrite the XDMF sidecar listing every frame written so far (temporary file + rename). */
-static int write_xdmf(const struct sph_output *o)
+/* Rewrite the XDMF sidecar listing every frame written so far (temporary file + rename). It
+ * names the .part file while the run goes on (so a killed run opens as it is) and the final
+ * file once closed. */
+static int write_xdmf(const struct sph_output *o, int closed)
 {
+    char h5ref[1040];
+    snprintf(h5ref, sizeof h5ref, "%s%s", o->h5name, closed ? "" : ".part");
     char tmp[1100];
     snprintf(tmp, sizeof tmp, "%s.tmp", o->xdmf);
     FILE *f = fopen(tmp, "w");
@@ -260,7 +264,7 @@ static int write_xdmf(const struct sph_output *o)
         fprintf(f, "    <Geometry GeometryType=\"X_Y\">\n");
         for (int c = 0; c < 2; c++)
             fprintf(f, "     <DataItem Dimensions=\"%ld\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-                       "%s:/frames/%06ld/%s</DataItem>\n", n, o->h5name, k, c ? "y" : "x");
+                       "%s:/frames/%06ld/%s</DataItem>\n", n, h5ref, k, c ? "y" : "x");
         fprintf(f, "    </Geometry>\n");
         for (size_t q = 2; q < N_FRAME_FIELDS; q++) {
             const struct out_field *fd = &frame_fields[q];
@@ -268,7 +272,7 @@ static int write_xdmf(const struct sph_output *o)
             fprintf(f, "    <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n"
                        "     <DataItem Dimensions=\"%ld\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">"
                        "%s:/frames/%06ld/%s</DataItem>\n    </Attribute>\n",
-                    fd->name, n, fd->is_int ? "Int" : "Float", fd->is_int ? 4 : 8, o->h5name, k, fd->name);
+                    fd->name, n, fd->is_int ? "Int" : "Float", fd->is_int ? 4 : 8, h5ref, k, fd->name);
         }
         fprintf(f, "   </Grid>\n");
     }
@@ -324,7 +328,7 @@ int sph_output_frame(struct sim *s)
     for (size_t k = 0; k < N_DIAG && !rc; k++) rc = append_diag(o->diag[k], &diag_fields[k], o->nframes, row[k]);
     if (!rc) rc = remember_frame(o, s->t, s->n);
     if (!rc && H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0) rc = -1;
-    if (!rc) rc = write_xdmf(o);
+    if (!rc) rc = write_xdmf(o, 0);
     if (rc) return sim_error(s, SPH_EIO, "sph_output_frame: writing frame %ld of '%s' failed", o->nframes, o->part);
     return 0;
 }
@@ -342,6 +346,8 @@ int sph_output_close(struct sim *s, const char *status)
     if (st < 0) rc = sim_error(s, SPH_EIO, "sph_output_close: closing '%s' failed", o->part);
     else if (rename(o->part, o->path))
         rc = sim_error(s, SPH_EIO, "sph_output_close: cannot rename '%s' to '%s'", o->part, o->path);
+    else if (write_xdmf(o, 1))
+        rc = sim_error(s, SPH_EIO, "sph_output_close: cannot rewrite the XDMF sidecar '%s'", o->xdmf);
     free_output(o);
     return rc;
 }

@@ -138,4 +138,32 @@ double sph_kernel_dwdr(double r, double h, int dim);
 double sph_eos_tait_pressure(double rho, double rho0, double c0, double gamma);
 double sph_eos_tait_density(double p, double rho0, double c0, double gamma);
 
+/* Soil: Drucker-Prager constitutive update (soil_drucker_prager.c) */
+/* Plane-strain elastic-perfectly plastic D-P stress update of one material point (Bui et al.
+ * 2008), for unit tests.  Every call takes the material E [Pa], nu [1], phi_deg [deg], c [Pa],
+ * psi_deg [deg] (dilatancy, 0 <= psi <= phi) and checks it; stress4 = {s_xx, s_yy, s_zz, s_xy}
+ * [Pa], tension positive; strain_rate3 = {e_xx, e_yy, e_xy} [s-1] (e_zz = 0); spin = w_xy =
+ * (dvx/dy - dvy/dx)/2 [s-1].  The int functions return SPH_OK or SPH_EINVAL (bad material,
+ * NULL array, dt < 0); the double ones NaN on bad input. */
+enum sph_soil_dp_applied { SPH_SOIL_DP_CRACKED = 1, SPH_SOIL_DP_SCALED = 2 };
+/* out5 = {K [Pa], G [Pa], alpha_phi [1], k_c [Pa], alpha_psi [1]} */
+int sph_soil_dp_constants(double E, double nu, double phi_deg, double c, double psi_deg, double *out5);
+/* f = sqrt(J2) + alpha_phi I1 - k_c [Pa] */
+double sph_soil_dp_yield(double E, double nu, double phi_deg, double c, double psi_deg,
+                         const double *stress4);
+/* dsigma/dt [Pa s-1] into rate4, and lambda_dot [s-1] (0 when elastic; may be NULL) */
+int sph_soil_dp_rate(double E, double nu, double phi_deg, double c, double psi_deg, const double *stress4,
+                     const double *strain_rate3, double spin, double *rate4, double *lambda_dot);
+/* one explicit step dt [s] in place, return corrections included */
+int sph_soil_dp_update(double E, double nu, double phi_deg, double c, double psi_deg, double *stress4,
+                       const double *strain_rate3, double spin, double dt);
+/* tension cracking then scaling back, in place; applied (may be NULL) gets the mask of
+ * enum sph_soil_dp_applied; the second applies tension cracking alone */
+int sph_soil_dp_return(double E, double nu, double phi_deg, double c, double psi_deg, double *stress4,
+                       int *applied);
+int sph_soil_dp_tension_crack(double E, double nu, double phi_deg, double c, double psi_deg,
+                              double *stress4, int *applied);
+/* gamma_max = sqrt((e_xx - e_yy)^2 + (2 e_xy)^2) [1] of strain3 = {e_xx, e_yy, e_xy} */
+double sph_soil_max_shear_strain(const double *strain3);
+
 #endif

@@ -84,11 +84,15 @@ def test_front_error_and_reference():
     T, Z = analysis.load_front_reference(REF_CSV)
     assert len(T) == 20 and T[0] == pytest.approx(0.43) and Z[-1] == pytest.approx(5.0)
     assert analysis.front_error(T, Z, T, Z) == 0.0
-    # 10 % ahead everywhere -> 0.1; samples outside 0.5 <= T <= 2.5 are ignored
-    Ts = np.linspace(0.0, 3.0, 61)
+    # 10 % ahead everywhere -> 0.1; reference points outside 0.4 <= T <= 2.5 are ignored
+    Ts = np.round(np.arange(0.0, 3.0001, 0.01), 6)
     Zr = np.interp(Ts, np.r_[0.0, T], np.r_[1.0, Z])
-    Zs = np.where((Ts >= 0.5) & (Ts <= 2.5), 1.1 * Zr, 9.0)
-    assert analysis.front_error(Ts, Zs, T, Z) == pytest.approx(0.1)
+    Zs = np.where(Ts <= 2.56, 1.1 * Zr, 9.0)
+    assert analysis.front_error(Ts, Zs, T, Z, t_bar=0.0) == pytest.approx(0.1)
+    # the +-t_bar error bar in T: a front shifted by 0.03 in T is within the bar, not outside it
+    shifted = np.interp(Ts - 0.03, np.r_[0.0, T], np.r_[1.0, Z])
+    assert analysis.front_error(Ts, shifted, T, Z, t_bar=0.05) < 1e-12
+    assert analysis.front_error(Ts, shifted, T, Z, t_bar=0.0) > 0.01
     assert math.isnan(analysis.front_error([0.1], [1.0], T, Z))
 
 

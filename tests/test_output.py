@@ -146,11 +146,9 @@ KILL_SCRIPT = textwrap.dedent("""
 
 
 def test_killed_run_keeps_finished_frames(tmp_path):
-    """A run killed with SIGKILL leaves tank.h5.part; the docs (output_hdf5.c) promise every
-    finished frame stays readable.  Fails: the file is created with
-    H5Pset_libver_bounds(LATEST, LATEST), i.e. superblock v3, whose file-consistency flag stays
-    set when the writer dies, and HDF5 then refuses to open it ("file is already open for
-    write (may use <h5clear file> to clear file consistency flags)")."""
+    """A run killed with SIGKILL leaves tank.h5.part, every finished frame readable (the file
+    is written in the v1.8 format: the newest format's file-consistency flag stays set when the
+    writer dies and HDF5 then refuses the file), and an XDMF sidecar that points at the .part."""
     script = tmp_path / "killme.py"
     script.write_text(KILL_SCRIPT.format(tests=str(REPO / "tests")))
     out = tmp_path / "out"
@@ -165,6 +163,9 @@ def test_killed_run_keeps_finished_frames(tmp_path):
     for fr in run.frames():
         assert np.all(np.isfinite(fr["x"].values)) and fr.sizes["particle"] > 0
     assert len(run.diagnostics()["time"]) == 3
+    xdmf = ET.parse(out / "tank.xdmf").getroot()
+    items = [d.text.strip() for d in xdmf.iter("DataItem")]
+    assert items and all(t.startswith("tank.h5.part:/frames/") for t in items)
 
 
 def unstable_scene():

@@ -1,4 +1,13 @@
 """scoursph: SPH engine and study pipeline for water, soil and water-soil interaction."""
+import os as _os
+
+# OpenMP threads that wait at a barrier spin for a while before sleeping.  libgomp's default
+# (300,000 spins) is fastest on an idle machine but makes two-thread runs 5-50x slower when
+# another job shares the cores (a workflow running cases side by side).  A short spin keeps
+# most of the idle speed and loses little under load.  Set before the engine (and libgomp)
+# is loaded; an explicit OMP_WAIT_POLICY or GOMP_SPINCOUNT in the environment wins.
+if "OMP_WAIT_POLICY" not in _os.environ and "GOMP_SPINCOUNT" not in _os.environ:
+    _os.environ["GOMP_SPINCOUNT"] = "10000"
 from .errors import ScourSphError, ConfigError, SimulationUnstable
 from .config import load_config, resolve_config
 from .simulation import Simulation

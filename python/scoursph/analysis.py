@@ -70,17 +70,26 @@ def load_front_reference(path: str | os.PathLike) -> tuple[np.ndarray, np.ndarra
 
 
 def front_error(T: np.ndarray, Z: np.ndarray, ref_T: np.ndarray, ref_Z: np.ndarray,
-                t_min: float = 0.5, t_max: float = 2.5) -> float:
-    """Largest relative error |Z - Z_ref(T)| / Z_ref(T) over the simulated samples with
-    t_min <= T <= t_max; the reference is interpolated linearly, with the initial point
-    (T, Z) = (0, 1) added. NaN when no sample falls in the window."""
+                t_min: float = 0.4, t_max: float = 2.5, t_bar: float = 0.05) -> float:
+    """Largest relative error of the simulated front (T, Z) against reference points
+    (T_r, Z_r) with t_min <= T_r <= t_max.
+
+    The Martin & Moyce data were digitised from a plot and carry an uncertainty of a few
+    hundredths in T (see the reference file's header), so each reference point is compared with
+    the simulated front anywhere within its horizontal error bar T_r +- t_bar:
+    ``max_r min_{|T - T_r| <= t_bar} |Z(T) - Z_r| / Z_r``.  Sample T finely (0.01) for this.
+    Reference points past the last sample are left out (a shorter run); NaN when no point is
+    compared or one inside the run has no sample within its bar."""
     T, Z = np.asarray(T, float), np.asarray(Z, float)
-    rt = np.concatenate([[0.0], ref_T])
-    rz = np.concatenate([[1.0], ref_Z])
-    order = np.argsort(rt)
-    rt, rz = rt[order], rz[order]
-    sel = (T >= t_min) & (T <= t_max) & (T <= rt[-1])
-    if not sel.any():
+    if T.size == 0:
         return math.nan
-    zr = np.interp(T[sel], rt, rz)
-    return float(np.max(np.abs(Z[sel] - zr) / zr))
+    worst, compared = 0.0, 0
+    for tr, zr in zip(np.asarray(ref_T, float), np.asarray(ref_Z, float)):
+        if not t_min <= tr <= min(t_max, T.max()):
+            continue
+        compared += 1
+        near = np.abs(T - tr) <= t_bar + 1e-9
+        if not near.any():
+            return math.nan
+        worst = max(worst, float(np.min(np.abs(Z[near] - zr)) / zr))
+    return worst if compared else math.nan

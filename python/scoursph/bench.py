@@ -5,8 +5,9 @@ config/dam_break.yaml) and thread count, the first ``window`` simulated seconds 
 output off.  Particle-steps/s counts every real particle (fluid + wall) per step, over the wall
 time of the stepping alone (``Simulation.wall_time``), as the speed peers in
 shared/peers/README.md do.  Then, on 2 threads, each size runs to T = t sqrt(g/a) = 2.5 and
-the front Z = z/a, sampled every 0.05 in T, is compared with the reference: the largest
-relative error over 0.5 <= T <= 2.5 is reported with the wall time of that run.
+the front Z = z/a, sampled every 0.01 in T, is compared with the reference points in
+0.4 <= T <= 2.5 (analysis.front_error, each point with its +-0.05 error bar in T, as in the
+validation test): the largest relative error is reported with the wall time of that run.
 """
 from __future__ import annotations
 
@@ -29,8 +30,8 @@ from .simulation import Simulation, set_threads
 SIZES = (3600, 14400, 57600)
 QUICK_SIZES = SIZES[:2]
 FULL_THREADS = 2
-T_SAMPLE = 0.05          # front sampling interval in T
-ERR_WINDOW = (0.5, 2.5)  # T range of the error norm
+T_SAMPLE = 0.01          # front sampling interval in T
+ERR_WINDOW = (0.4, 2.5)  # T range of the reference points compared (analysis.front_error)
 
 REPO = Path(__file__).resolve().parents[2]
 

@@ -15,7 +15,8 @@ from .reader import open_run
 def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike,
                         out_png: str | os.PathLike) -> Path:
     """Surge front Z = z/a against T = t sqrt(g/a) of a dam-break run, with the Martin & Moyce
-    (1952) data of ``ref_csv``; the legend gives the largest relative error for 0.5 <= T <= 2.5."""
+    (1952) data of ``ref_csv``; the legend gives the largest relative error for 0.4 <= T <= 2.5
+    (analysis.front_error: each reference point with its +-0.05 error bar in T)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -28,7 +29,7 @@ def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike,
     dx = run.config.get("particles", {}).get("spacing")
     label = f"scoursph, a = {a:g} m, dx = {dx:g} m" if dx else "scoursph"
     if err == err:  # not NaN
-        label += f"\nmax rel. error {100 * err:.1f} % (0.5 ≤ T ≤ 2.5)"
+        label += f"\nmax rel. error {100 * err:.1f} % (0.4 ≤ T ≤ 2.5, T ± 0.05)"
     fig, ax = plt.subplots(figsize=(6.0, 4.2), dpi=120)
     ax.plot(T, Z, "-", color="tab:blue", lw=1.8, label=label)
     ax.plot(ref_T, ref_Z, "o", mfc="none", color="k", label="Martin & Moyce (1952), $n^2 = 1$")

@@ -19,6 +19,8 @@ import pytest
 
 import scoursph
 
+from scoursph.analysis import front_error
+
 from .reference import CONFIG, load_csv
 
 A, G = 0.6, 9.81
@@ -43,8 +45,8 @@ def test_front_against_martin_moyce(spacing):
     T_ref, Z_ref = ref["T"][keep], ref["Z"][keep]
     Ts = np.round(np.arange(T_ref[0] - T_BAR, 2.5 + T_BAR + 1e-9, 0.01), 4)
     zs = front_history(spacing, Ts)
-    rel = np.array([np.abs(zs[np.abs(Ts - t) <= T_BAR + 1e-9] - z).min() / z for t, z in zip(T_ref, Z_ref)])
-    assert rel.max() < 0.10, dict(zip(T_ref.round(2), rel.round(3)))
+    err = front_error(Ts, zs, T_ref, Z_ref, t_min=0.0, t_max=2.5, t_bar=T_BAR)
+    assert err < 0.10, err
     # peak front speed: least-squares slope of Z(T) over windows of dT = 0.5
     win = [(Ts >= a) & (Ts <= a + 0.5) for a in np.arange(0.5, 2.01, 0.125)]
     speeds = [np.polyfit(Ts[m], zs[m], 1)[0] for m in win]

@@ -1,0 +1,216 @@
+/*
+ * soil_drucker_prager.c -- Drucker-Prager stress update of one soil particle (equations,
+ * source and units in soil_drucker_prager.h), and its public wrappers of scoursph.h, which
+ * take angles in degrees.
+ */
+#include "soil_drucker_prager.h"
+
+#include <stddef.h>
+
+#include "scoursph.h"
+
+#define SOIL_DP_PI 3.14159265358979323846
+
+const char *soil_dp_invalid(double E, double nu, double phi, double c, double psi)
+{
+    if (!(E > 0.0) || !isfinite(E)) return "E must be a finite value > 0 Pa";
+    if (!(nu > 0.0 && nu < 0.5)) return "nu must lie in (0, 0.5)";
+    if (!(phi >= 0.0 && phi < 0.5 * SOIL_DP_PI)) return "phi must lie in [0, 90) deg";
+    if (!(c >= 0.0) || !isfinite(c)) return "c must be a finite value >= 0 Pa";
+    if (!(psi >= 0.0 && psi <= phi)) return "psi must lie in [0, phi]";
+    return NULL;
+}
+
+/* tan(a) / sqrt(9 + 12 tan^2 a): the plane-strain D-P coefficient of angle a (BFSO 2008). */
+static double soil_dp_alpha(double a)
+{
+    double t = tan(a);
+    return t / sqrt(9.0 + 12.0 * t * t);
+}
+
+int soil_dp_init(struct soil_dp *m, double E, double nu, double phi, double c, double psi)
+{
+    double t;
+    if (soil_dp_invalid(E, nu, phi, c, psi)) return -1;
+    m->E = E;
+    m->nu = nu;
+    m->phi = phi;
+    m->c = c;
+    m->psi = psi;
+    m->K = E / (3.0 * (1.0 - 2.0 * nu));
+    m->G = E / (2.0 * (1.0 + nu));
+    t = tan(phi);
+    m->alpha_phi = soil_dp_alpha(phi);
+    m->k_c = 3.0 * c / sqrt(9.0 + 12.0 * t * t);
+    m->alpha_psi = soil_dp_alpha(psi);
+    return 0;
+}
+
+double soil_dp_yield(const struct soil_dp *m, const double sigma[4])
+{
+    double s[4], i1, q;
+    soil_dp_invariants(sigma, s, &i1, &q);
+    return soil_dp_f(m, i1, q);
+}
+
+/* lambda_dot [s-1] at deviator s, invariants (i1, q = sqrt(J2)), strain rate d, tr = tr(d);
+ * 0 off the surface, at the apex or when unloading (tolerance: soil_drucker_prager.h). */
+static double soil_dp_lambda_dot(const struct soil_dp *m, const double s[4], double i1, double q,
+                                 const double d[3], double tr)
+{
+    double scale = fmax(fmax(m->k_c, fabs(i1)), 1.0);
+    double tol = SOIL_DP_TOL * scale;
+    double s_d, lam;
+    if (!(soil_dp_f(m, i1, q) >= -tol) || !(q > tol)) return 0.0;
+    s_d = s[0] * d[0] + s[1] * d[1] + 2.0 * s[3] * d[2];   /* s:eps, e_zz = 0 */
+    lam = (3.0 * m->alpha_phi * m->K * tr + m->G * s_d / q)
+          / (9.0 * m->alpha_phi * m->alpha_psi * m->K + m->G);
+    return lam > 0.0 ? lam : 0.0;
+}
+
+double soil_dp_rate(const struct soil_dp *m, const double sigma[4], const double strain_rate[3],
+                    double spin, double rate[4])
+{
+    const double *d = strain_rate;
+    double s[4], i1, q, lam;
+    double tr = d[0] + d[1];
+    double e[4] = { d[0] - tr / 3.0, d[1] - tr / 3.0, -tr / 3.0, d[2] };   /* deviator, e_zz = 0 */
+    double kt = m->K * tr, g2 = 2.0 * m->G;
+    int k;
+    soil_dp_invariants(sigma, s, &i1, &q);
+    /* Jaumann terms sigma^{ag} w^{bg} + sigma^{gb} w^{ag}, then Hooke's law */
+    rate[0] = 2.0 * sigma[3] * spin + g2 * e[0] + kt;
+    rate[1] = -2.0 * sigma[3] * spin + g2 * e[1] + kt;
+    rate[2] = g2 * e[2] + kt;
+    rate[3] = spin * (sigma[1] - sigma[0]) + g2 * e[3];
+    lam = soil_dp_lambda_dot(m, s, i1, q, d, tr);
+    if (lam > 0.0) {
+        double vol = lam * 3.0 * m->K * m->alpha_psi, dev = lam * m->G / q;
+        for (k = 0; k < 3; k++) rate[k] -= vol + dev * s[k];
+        rate[3] -= dev * s[3];
+    }
+    return lam;
+}
+
+int soil_dp_tension_crack(const struct soil_dp *m, double sigma[4])
+{
+    double i1 = sigma[0] + sigma[1] + sigma[2], shift;
+    if (!(m->alpha_phi > 0.0)) return 0;                /* phi = 0: no apex, no cut-off */
+    if (!(-m->alpha_phi * i1 + m->k_c < 0.0)) return 0;
+    shift = (i1 - m->k_c / m->alpha_phi) / 3.0;
+    sigma[0] -= shift;
+    sigma[1] -= shift;
+    sigma[2] -= shift;
+    return 1;
+}
+
+int soil_dp_scale_back(const struct soil_dp *m, double sigma[4])
+{
+    double s[4], i1, q, r, mean;
+    soil_dp_invariants(sigma, s, &i1, &q);
+    if (!(soil_dp_f(m, i1, q) > 0.0)) return 0;         /* inside or on the surface */
+    r = (-m->alpha_phi * i1 + m->k_c) / q;              /* q > 0 here: f > 0 needs it */
+    if (r < 0.0) r = 0.0;                               /* round-off just past the apex */
+    mean = i1 / 3.0;
+    sigma[0] = r * s[0] + mean;
+    sigma[1] = r * s[1] + mean;
+    sigma[2] = r * s[2] + mean;
+    sigma[3] = r * s[3];
+    return 1;
+}
+
+int soil_dp_return(const struct soil_dp *m, double sigma[4])
+{
+    int applied = 0;
+    if (soil_dp_tension_crack(m, sigma)) applied |= SOIL_DP_CRACKED;
+    if (soil_dp_scale_back(m, sigma)) applied |= SOIL_DP_SCALED;
+    return applied;
+}
+
+void soil_dp_update(const struct soil_dp *m, double sigma[4], const double strain_rate[3], double spin,
+                    double dt)
+{
+    double rate[4];
+    int k;
+    soil_dp_rate(m, sigma, strain_rate, spin, rate);
+    for (k = 0; k < 4; k++) sigma[k] += dt * rate[k];
+    soil_dp_return(m, sigma);
+}
+
+/* ---- public wrappers (scoursph.h): angles in degrees -------------------------------- */
+
+static int soil_dp_init_deg(struct soil_dp *m, double E, double nu, double phi_deg, double c,
+                            double psi_deg)
+{
+    double rad = SOIL_DP_PI / 180.0;
+    return soil_dp_init(m, E, nu, phi_deg * rad, c, psi_deg * rad) ? SPH_EINVAL : SPH_OK;
+}
+
+int sph_soil_dp_constants(double E, double nu, double phi_deg, double c, double psi_deg, double *out5)
+{
+    struct soil_dp m;
+    if (!out5 || soil_dp_init_deg(&m, E, nu, phi_deg, c, psi_deg)) return SPH_EINVAL;
+    out5[0] = m.K;
+    out5[1] = m.G;
+    out5[2] = m.alpha_phi;
+    out5[3] = m.k_c;
+    out5[4] = m.alpha_psi;
+    return SPH_OK;
+}
+
+double sph_soil_dp_yield(double E, double nu, double phi_deg, double c, double psi_deg,
+                         const double *stress4)
+{
+    struct soil_dp m;
+    if (!stress4 || soil_dp_init_deg(&m, E, nu, phi_deg, c, psi_deg)) return NAN;
+    return soil_dp_yield(&m, stress4);
+}
+
+int sph_soil_dp_rate(double E, double nu, double phi_deg, double c, double psi_deg, const double *stress4,
+                     const double *strain_rate3, double spin, double *rate4, double *lambda_dot)
+{
+    struct soil_dp m;
+    double lam;
+    if (!stress4 || !strain_rate3 || !rate4) return SPH_EINVAL;
+    if (soil_dp_init_deg(&m, E, nu, phi_deg, c, psi_deg)) return SPH_EINVAL;
+    lam = soil_dp_rate(&m, stress4, strain_rate3, spin, rate4);
+    if (lambda_dot) *lambda_dot = lam;
+    return SPH_OK;
+}
+
+int sph_soil_dp_update(double E, double nu, double phi_deg, double c, double psi_deg, double *stress4,
+                       const double *strain_rate3, double spin, double dt)
+{
+    struct soil_dp m;
+    if (!stress4 || !strain_rate3 || !(dt >= 0.0) || !isfinite(dt)) return SPH_EINVAL;
+    if (soil_dp_init_deg(&m, E, nu, phi_deg, c, psi_deg)) return SPH_EINVAL;
+    soil_dp_update(&m, stress4, strain_rate3, spin, dt);
+    return SPH_OK;
+}
+
+int sph_soil_dp_return(double E, double nu, double phi_deg, double c, double psi_deg, double *stress4,
+                       int *applied)
+{
+    struct soil_dp m;
+    int a;
+    if (!stress4 || soil_dp_init_deg(&m, E, nu, phi_deg, c, psi_deg)) return SPH_EINVAL;
+    a = soil_dp_return(&m, stress4);
+    if (applied) *applied = a;
+    return SPH_OK;
+}
+
+int sph_soil_dp_tension_crack(double E, double nu, double phi_deg, double c, double psi_deg,
+                              double *stress4, int *applied)
+{
+    struct soil_dp m;
+    int a;
+    if (!stress4 || soil_dp_init_deg(&m, E, nu, phi_deg, c, psi_deg)) return SPH_EINVAL;
+    a = soil_dp_tension_crack(&m, stress4);
+    if (applied) *applied = a;
+    return SPH_OK;
+}
+
+double sph_soil_max_shear_strain(const double *strain3)
+{
+    return strain3 ? soil_dp_max_shear_strain(strain3) : NAN;
+}
