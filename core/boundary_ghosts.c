@@ -95,6 +95,7 @@ int boundary_ghosts_build(struct sim *s)
 void boundary_ghosts_sync(struct sim *s)
 {
     const long n = s->n;
+    const int soil = s->par.soil;
 #pragma omp parallel for schedule(static)
     for (long g = 0; g < s->n_ghost; g++) {
         long src = s->ghost_src[g], slot = n + g;
@@ -104,5 +105,11 @@ void boundary_ghosts_sync(struct sim *s)
         s->rho[slot] = s->rho[src];
         s->p[slot] = s->p[src];
         s->pr2[slot] = s->pr2[src];
+        if (soil) { /* a mirror copies the normal stresses and negates the shear; periodic copies */
+            s->sxx[slot] = s->sxx[src];
+            s->syy[slot] = s->syy[src];
+            s->szz[slot] = s->szz[src];
+            s->sxy[slot] = ((f & 1) ^ (f >> 1)) ? -s->sxy[src] : s->sxy[src];
+        }
     }
 }

@@ -8,7 +8,14 @@
  *   v^{n+1}     = v^{n+1/2} + dt/2 a^{n+1}, and the same for rho.
  *
  * Time step (Monaghan 1992; Morris et al. 1997 Eq. 15), cfl a multiplier:
- *   dt = cfl min(0.25 h / c0, 0.25 sqrt(h / max|a|), 0.125 h^2 / nu).
+ *   dt = cfl min(0.25 h / c0, 0.25 sqrt(h / max|a|), 0.125 h^2 / nu, 0.25 h / c_p)
+ * (the sound and viscous limits only with fluid; the elastic-wave limit only with soil,
+ * c_p = sqrt((K + 4G/3) / rho_s), Bui et al. 2008).
+ *
+ * Soil particles (soil_sph.c) are kicked like the fluid, stress and density included
+ * (stress corrected by the Drucker-Prager return after each kick), without XSPH.  With the
+ * kinematic driver (params.soil_drive) their velocity is set to (shear_rate y, 0) at every
+ * kick instead, so they move in simple shear and only their stress evolves.
  */
 #include <math.h>
 #include <stdio.h>
@@ -16,6 +23,7 @@
 #include "sim.h"
 #include "boundary_ghosts.h"
 #include "fluid_wcsph.h"
+#include "soil_sph.h"
 
 /* Evaluate rates at the current (predicted) state: ghosts, cells, density, pressure, forces. */
 static int evaluate_rates(struct sim *s)
@@ -41,21 +49,23 @@ static int evaluate_rates(struct sim *s)
      * own (mirrored) neighbourhood, so every wall record gets its pressure directly */
     if (s->has_walls) fluid_wcsph_wall_pressure(s);
     fluid_wcsph_rates(s);
+    if (s->par.soil) soil_sph_rates(s);
     return 0;
 }
 
 static double stability_limit(const struct sim *s, double amax, double *lim)
 {
     const struct sph_params *p = &s->par;
-    lim[0] = 0.25 * p->h / p->c0;
+    lim[0] = s->n_fluid > 0 ? 0.25 * p->h / p->c0 : INFINITY;
     lim[1] = amax > 0.0 ? 0.25 * sqrt(p->h / amax) : INFINITY;
-    lim[2] = p->nu > 0.0 ? 0.125 * p->h * p->h / p->nu : INFINITY;
-    return p->cfl * fmin(lim[0], fmin(lim[1], lim[2]));
+    lim[2] = p->nu > 0.0 && s->n_fluid > 0 ? 0.125 * p->h * p->h / p->nu : INFINITY;
+    lim[3] = s->n_soil > 0 ? 0.25 * p->h / s->soil_cp : INFINITY; /* elastic waves, c_p */
+    return p->cfl * fmin(fmin(lim[0], lim[3]), fmin(lim[1], lim[2]));
 }
 
 double sph_dt_limit(struct sim *s)
 {
-    double lim[3];
+    double lim[4];
     return stability_limit(s, s->max_accel, lim);
 }
 
@@ -77,19 +87,26 @@ static int kick_and_check(struct sim *s, double half)
     const long n = s->n;
     const int cont = s->par.density_mode == SPH_DENSITY_CONTINUITY;
     const double inv_rho0 = 1.0 / s->par.rho0;
+    const int drive = s->par.soil && s->par.soil_drive;
     double rho_err = 0.0, v2max = 0.0, a2max = 0.0;
     long nonfinite = 0;
 #pragma omp parallel for schedule(static) reduction(max : rho_err, v2max, a2max) reduction(+ : nonfinite)
     for (long i = 0; i < n; i++) {
-        if (s->type[i] != SPH_FLUID) continue;
+        const int t = s->type[i];
+        if (t != SPH_FLUID && t != SPH_SOIL) continue;
         if (half > 0.0) {
             s->vx[i] = s->vxh[i] + half * s->ax[i];
             s->vy[i] = s->vyh[i] + half * s->ay[i];
             if (cont) s->rho[i] = s->rhoh[i] + half * s->drho[i];
+            if (t == SPH_SOIL) soil_sph_kick_stress(s, i, half, 0);
         }
-        double e = fabs(s->rho[i] * inv_rho0 - 1.0);
+        if (t == SPH_SOIL && drive) soil_sph_drive(s, i);
+        /* soil: finite state only (its density is not checked against rho0; driven
+         * particles' accelerations move nothing and do not limit the step) */
+        double e = t == SPH_FLUID ? fabs(s->rho[i] * inv_rho0 - 1.0) : 0.0;
+        if (t == SPH_SOIL && !isfinite(s->rho[i] + s->sxx[i] + s->syy[i] + s->szz[i] + s->sxy[i])) e = NAN;
         double v2 = s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i];
-        double a2 = s->ax[i] * s->ax[i] + s->ay[i] * s->ay[i];
+        double a2 = (t == SPH_SOIL && drive) ? 0.0 : s->ax[i] * s->ax[i] + s->ay[i] * s->ay[i];
         if (!isfinite(e) || !isfinite(v2) || !isfinite(a2)) nonfinite++;
         else {
             if (e > rho_err) rho_err = e;
@@ -101,7 +118,7 @@ static int kick_and_check(struct sim *s, double half)
     s->max_speed = sqrt(v2max);
     s->max_accel = sqrt(a2max);
     if (nonfinite)
-        return sim_error(s, SPH_EUNSTABLE, "unstable: %ld fluid particles have NaN/Inf state at t = %g s, step %ld",
+        return sim_error(s, SPH_EUNSTABLE, "unstable: %ld fluid or soil particles have NaN/Inf state at t = %g s, step %ld",
                          nonfinite, s->t, s->step);
     if (rho_err > s->par.max_density_error)
         return sim_error(s, SPH_EUNSTABLE,
@@ -119,15 +136,19 @@ static int kick_drift(struct sim *s, double dt)
     const double *lo = s->par.domain_lo, *hi = s->par.domain_hi;
     const int per_x = s->par.side_lo[0] == SPH_SIDE_PERIODIC, per_y = s->par.side_lo[1] == SPH_SIDE_PERIODIC;
     const double tol = 0.5 * s->par.dx; /* the first wall layer sits dx/2 beyond the domain */
+    const int drive = s->par.soil && s->par.soil_drive;
     long first_out = -1;
 #pragma omp parallel for schedule(static) reduction(max : first_out)
     for (long i = 0; i < n; i++) {
-        if (s->type[i] != SPH_FLUID) continue;
-        double vhx = s->vx[i] + half * s->ax[i], vhy = s->vy[i] + half * s->ay[i];
+        const int t = s->type[i];
+        if (t != SPH_FLUID && t != SPH_SOIL) continue;
+        const int driven = t == SPH_SOIL && drive, xs = xsph && t == SPH_FLUID; /* no XSPH for soil */
+        double vhx = driven ? s->par.soil_shear_rate * s->y[i] : s->vx[i] + half * s->ax[i];
+        double vhy = driven ? 0.0 : s->vy[i] + half * s->ay[i];
         s->vxh[i] = vhx;
         s->vyh[i] = vhy;
-        double x = s->x[i] + dt * (vhx + (xsph ? s->xsx[i] : 0.0));
-        double y = s->y[i] + dt * (vhy + (xsph ? s->xsy[i] : 0.0));
+        double x = s->x[i] + dt * (vhx + (xs ? s->xsx[i] : 0.0));
+        double y = s->y[i] + dt * (vhy + (xs ? s->xsy[i] : 0.0));
         if (per_x) { if (x >= hi[0]) x -= hi[0] - lo[0]; else if (x < lo[0]) x += hi[0] - lo[0]; }
         if (per_y) { if (y >= hi[1]) y -= hi[1] - lo[1]; else if (y < lo[1]) y += hi[1] - lo[1]; }
         s->x[i] = x;
@@ -141,11 +162,15 @@ static int kick_drift(struct sim *s, double dt)
             s->rhoh[i] = s->rho[i] + half * s->drho[i];
             s->rho[i] = s->rhoh[i] + half * s->drho[i];
         }
+        if (t == SPH_SOIL) {
+            soil_sph_kick_stress(s, i, half, 1);
+            if (driven) soil_sph_drive(s, i);
+        }
     }
     if (first_out >= 0) {
         long i = first_out;
         return sim_error(s, SPH_EUNSTABLE,
-                         "unstable: fluid particle id %d left the domain at (%g, %g), v = (%g, %g) at t = %g s, step %ld",
+                         "unstable: particle id %d left the domain at (%g, %g), v = (%g, %g) at t = %g s, step %ld",
                          s->id[i], s->x[i], s->y[i], s->vx[i], s->vy[i], s->t + dt, s->step + 1);
     }
     return 0;
@@ -154,27 +179,37 @@ static int kick_drift(struct sim *s, double dt)
 static int check_particles(struct sim *s)
 {
     const char *fn = "sph_prepare";
-    s->n_fluid = 0;
+    s->n_fluid = s->n_soil = 0;
     s->has_walls = s->has_repulsive = 0;
     for (long i = 0; i < s->n; i++) {
         int t = s->type[i];
-        if (t != SPH_FLUID && t != SPH_WALL && t != SPH_WALL_REPULSIVE)
+        if (t != SPH_FLUID && t != SPH_WALL && t != SPH_WALL_REPULSIVE && t != SPH_SOIL)
             return sim_error(s, SPH_EINVAL, "%s: particle %ld has unknown type %d", fn, i, t);
+        if (t == SPH_SOIL && !s->par.soil)
+            return sim_error(s, SPH_EINVAL, "%s: particle %ld is soil but params.soil = 0 (no stress arrays)",
+                             fn, i);
         if (!(s->mass[i] > 0) || !(s->rho[i] > 0) || !isfinite(s->x[i]) || !isfinite(s->y[i]))
             return sim_error(s, SPH_EINVAL, "%s: particle %ld has mass %g, rho %g at (%g, %g)", fn, i,
                              s->mass[i], s->rho[i], s->x[i], s->y[i]);
-        if (t == SPH_FLUID) {
-            s->n_fluid++;
+        if (t == SPH_SOIL) s->n_soil++;
+        if (t == SPH_FLUID || t == SPH_SOIL) {
+            s->n_fluid += t == SPH_FLUID;
             for (int a = 0; a < 2; a++) {
                 double c = a ? s->y[i] : s->x[i];
                 if (c < s->par.domain_lo[a] || c > s->par.domain_hi[a])
-                    return sim_error(s, SPH_EINVAL, "%s: fluid particle %ld at (%g, %g) is outside the domain",
-                                     fn, i, s->x[i], s->y[i]);
+                    return sim_error(s, SPH_EINVAL, "%s: %s particle %ld at (%g, %g) is outside the domain",
+                                     fn, t == SPH_SOIL ? "soil" : "fluid", i, s->x[i], s->y[i]);
             }
         }
         if (t == SPH_WALL) s->has_walls = 1;
         if (t == SPH_WALL_REPULSIVE) s->has_repulsive = 1;
     }
+    /* soil-water interaction and soil against repulsive particles are not implemented yet */
+    if (s->n_soil > 0 && s->n_fluid > 0)
+        return sim_error(s, SPH_EINVAL, "%s: the scene has both soil (%ld) and water (%ld) particles; soil-water "
+                         "interaction is not implemented yet", fn, s->n_soil, s->n_fluid);
+    if (s->n_soil > 0 && s->has_repulsive)
+        return sim_error(s, SPH_EINVAL, "%s: soil with repulsive wall particles is not implemented", fn);
     if (s->has_walls && !s->with_wall_normals)
         return sim_error(s, SPH_EINVAL, "%s: dummy wall particles need wall normals (allocate with them)", fn);
     return 0;
@@ -200,18 +235,22 @@ int sph_prepare(struct sim *s)
 {
     if (!s->configured || s->n <= 0) return sim_error(s, SPH_ESTATE, "sph_prepare: configure and allocate first");
     int rc = check_particles(s);
+    if (!rc && s->par.soil && s->par.soil_drive)
+        for (long i = 0; i < s->n; i++)
+            if (s->type[i] == SPH_SOIL) soil_sph_drive(s, i);
     if (!rc) rc = init_grid(s);
     if (!rc) rc = reorder(s);
     if (!rc) rc = evaluate_rates(s);
     if (!rc) rc = kick_and_check(s, 0.0);
     if (rc) return rc;
-    double lim[3];
+    double lim[4];
     double dt = stability_limit(s, s->max_accel, lim);
     if (s->par.dt_fixed > 0.0 && s->par.dt_fixed > dt)
         return sim_error(s, SPH_EINVAL,
                          "sph_prepare: dt_fixed = %g s exceeds the stability limit %g s (cfl %g x min of "
-                         "sound 0.25 h/c0 = %g, force 0.25 sqrt(h/|a|) = %g, viscous 0.125 h^2/nu = %g)",
-                         s->par.dt_fixed, dt, s->par.cfl, lim[0], lim[1], lim[2]);
+                         "sound 0.25 h/c0 = %g, force 0.25 sqrt(h/|a|) = %g, viscous 0.125 h^2/nu = %g, "
+                         "elastic 0.25 h/c_p = %g)",
+                         s->par.dt_fixed, dt, s->par.cfl, lim[0], lim[1], lim[2], lim[3]);
     s->dt = s->par.dt_fixed > 0.0 ? s->par.dt_fixed : dt;
     s->prepared = 1;
     return 0;

@@ -4,7 +4,8 @@
  * Layout:
  *   /                      attributes: source, config (resolved YAML), every sph_params entry
  *   /frames/000000 ...     one group per output frame, attributes time [s] and step;
- *                          datasets x y vx vy rho p type id over the real particles
+ *                          datasets x y vx vy rho p type id over the real particles, and in
+ *                          soil scenes sxx syy szz sxy [Pa] and gamma_max [1]
  *   /diagnostics/<name>    one extendible 1-D dataset per diagnostic, a row per frame
  * Each dataset carries `units` (UDUNITS) and `long_name`.  After every frame the file is
  * flushed and the XDMF sidecar (PATH with .xdmf) is rewritten atomically, so a run that is
@@ -19,27 +20,33 @@
 #include "output_hdf5.h"
 
 /* Every output field, declared once. */
-struct out_field { const char *name; const char *units; const char *long_name; int is_int; };
+struct out_field { const char *name; const char *units; const char *long_name; int is_int; int soil; };
 static const struct out_field frame_fields[] = {
-    { "x", "m", "x position", 0 },
-    { "y", "m", "y position", 0 },
-    { "vx", "m s-1", "x velocity", 0 },
-    { "vy", "m s-1", "y velocity", 0 },
-    { "rho", "kg m-3", "density", 0 },
-    { "p", "Pa", "pressure", 0 },
-    { "type", "1", "particle kind (0 fluid, 1 no-slip wall, 2 repulsive wall)", 1 },
-    { "id", "1", "particle id", 1 },
+    { "x", "m", "x position", 0, 0 },
+    { "y", "m", "y position", 0, 0 },
+    { "vx", "m s-1", "x velocity", 0, 0 },
+    { "vy", "m s-1", "y velocity", 0, 0 },
+    { "rho", "kg m-3", "density", 0, 0 },
+    { "p", "Pa", "pressure", 0, 0 },
+    { "type", "1", "particle kind (0 fluid, 1 no-slip wall, 2 repulsive wall, 3 soil)", 1, 0 },
+    { "id", "1", "particle id", 1, 0 },
+    /* soil scenes only (soil = 1) */
+    { "sxx", "Pa", "soil stress xx (tension positive)", 0, 1 },
+    { "syy", "Pa", "soil stress yy (tension positive)", 0, 1 },
+    { "szz", "Pa", "soil stress zz (tension positive)", 0, 1 },
+    { "sxy", "Pa", "soil shear stress xy", 0, 1 },
+    { "gamma_max", "1", "soil maximum shear strain", 0, 1 },
 };
 #define N_FRAME_FIELDS (sizeof frame_fields / sizeof frame_fields[0])
 
 static const struct out_field diag_fields[] = {
-    { "time", "s", "simulated time", 0 },
-    { "step", "1", "time step count", 1 },
-    { "dt", "s", "time step", 0 },
-    { "ekin", "J m-1", "kinetic energy of the fluid per unit depth", 0 },
-    { "max_rho_err", "1", "maximum relative density deviation", 0 },
-    { "max_speed", "m s-1", "maximum fluid speed", 0 },
-    { "n_particles", "1", "number of particles", 1 },
+    { "time", "s", "simulated time", 0, 0 },
+    { "step", "1", "time step count", 1, 0 },
+    { "dt", "s", "time step", 0, 0 },
+    { "ekin", "J m-1", "kinetic energy of the fluid per unit depth", 0, 0 },
+    { "max_rho_err", "1", "maximum relative density deviation", 0, 0 },
+    { "max_speed", "m s-1", "maximum fluid speed", 0, 0 },
+    { "n_particles", "1", "number of particles", 1, 0 },
 };
 #define N_DIAG (sizeof diag_fields / sizeof diag_fields[0])
 
@@ -54,13 +61,14 @@ struct sph_output {
 };
 
 /* Mark the requested fields; x, y, type, id are always written. Returns the unknown one. */
-static const char *select_fields(struct sph_output *o, const char *fields)
+static const char *select_fields(struct sph_output *o, const char *fields, int soil)
 {
     static char bad[64];
     for (size_t q = 0; q < N_FRAME_FIELDS; q++) {
         const char *nm = frame_fields[q].name;
         o->wanted[q] = !fields || !*fields || !strcmp(nm, "x") || !strcmp(nm, "y") || !strcmp(nm, "type") ||
                        !strcmp(nm, "id");
+        if (frame_fields[q].soil && !soil) o->wanted[q] = 0;
     }
     if (!fields) return NULL;
     const char *c = fields;
@@ -71,7 +79,7 @@ static const char *select_fields(struct sph_output *o, const char *fields)
         size_t q = 0;
         for (; q < N_FRAME_FIELDS; q++)
             if (strlen(frame_fields[q].name) == len && !strncmp(frame_fields[q].name, c, len)) break;
-        if (q == N_FRAME_FIELDS) {
+        if (q == N_FRAME_FIELDS || (frame_fields[q].soil && !soil)) {
             snprintf(bad, sizeof bad, "%.*s", (int)(len < 60 ? len : 60), c);
             return bad;
         }
@@ -135,6 +143,21 @@ static int write_params(hid_t file, const struct sph_params *p)
     rc |= write_num_attr(file, "side_hi", I, p->side_hi, 3);
     rc |= write_num_attr(file, "max_density_error", D, &p->max_density_error, 1);
     rc |= write_num_attr(file, "wall_beta_max", D, &p->wall_beta_max, 1);
+    rc |= write_num_attr(file, "soil", I, &p->soil, 1);
+    if (p->soil) {
+        rc |= write_num_attr(file, "soil_E", D, &p->soil_E, 1);
+        rc |= write_num_attr(file, "soil_nu", D, &p->soil_nu, 1);
+        rc |= write_num_attr(file, "soil_phi", D, &p->soil_phi, 1);
+        rc |= write_num_attr(file, "soil_c", D, &p->soil_c, 1);
+        rc |= write_num_attr(file, "soil_psi", D, &p->soil_psi, 1);
+        rc |= write_num_attr(file, "soil_rho", D, &p->soil_rho, 1);
+        rc |= write_num_attr(file, "soil_av_alpha", D, &p->soil_av_alpha, 1);
+        rc |= write_num_attr(file, "soil_av_beta", D, &p->soil_av_beta, 1);
+        rc |= write_num_attr(file, "soil_as_eps", D, &p->soil_as_eps, 1);
+        rc |= write_num_attr(file, "soil_as_n", D, &p->soil_as_n, 1);
+        rc |= write_num_attr(file, "soil_drive", I, &p->soil_drive, 1);
+        rc |= write_num_attr(file, "soil_shear_rate", D, &p->soil_shear_rate, 1);
+    }
     return rc;
 }
 
@@ -173,10 +196,11 @@ int sph_output_open(struct sim *s, const char *path, const char *config_yaml, co
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     struct sph_output *o = calloc(1, sizeof *o);
     if (!o) return sim_error(s, SPH_ENOMEM, "%s: out of memory", fn);
-    const char *bad = select_fields(o, fields);
+    const char *bad = select_fields(o, fields, s->par.soil);
     if (bad) {
         free(o);
-        return sim_error(s, SPH_EINVAL, "%s: unknown output field '%s'", fn, bad);
+        return sim_error(s, SPH_EINVAL, "%s: unknown output field '%s'%s", fn, bad,
+                         s->par.soil ? "" : " (soil fields exist only in scenes with soil)");
     }
     snprintf(o->path, sizeof o->path, "%s", path);
     snprintf(o->part, sizeof o->part, "%s.part", path);
@@ -309,7 +333,8 @@ static int write_frame_group(struct sim *s, struct sph_output *o)
     if (g < 0) return -1;
     int rc = write_num_attr(g, "time", H5T_NATIVE_DOUBLE, &s->t, 1);
     rc |= write_num_attr(g, "step", H5T_NATIVE_LONG, &s->step, 1);
-    const void *data[N_FRAME_FIELDS] = { s->x, s->y, s->vx, s->vy, s->rho, s->p, s->type, s->id };
+    const void *data[N_FRAME_FIELDS] = { s->x, s->y, s->vx, s->vy, s->rho, s->p, s->type, s->id,
+                                         s->sxx, s->syy, s->szz, s->sxy, s->gamma_max };
     for (size_t q = 0; q < N_FRAME_FIELDS && !rc; q++)
         if (o->wanted[q]) rc = write_dataset(g, &frame_fields[q], data[q], (hsize_t)s->n);
     H5Gclose(g);

@@ -26,7 +26,8 @@ enum sph_status {
 enum sph_kind {
     SPH_FLUID = 0,           /* weakly compressible water */
     SPH_WALL = 1,            /* no-slip dummy wall particle (Morris 1997; Bui et al. 2008) */
-    SPH_WALL_REPULSIVE = 2   /* Monaghan (1994) repulsive boundary particle */
+    SPH_WALL_REPULSIVE = 2,  /* Monaghan (1994) repulsive boundary particle */
+    SPH_SOIL = 3             /* elastic-plastic Drucker-Prager soil (soil_sph.c); needs params.soil */
 };
 
 /* what a domain side does (ghost-particle boundaries; particle walls are built by the caller) */
@@ -69,6 +70,21 @@ struct sph_params {
     int repulsive_n2;
     double max_density_error; /* stop when max |rho/rho0 - 1| exceeds this [1] */
     int reorder_every;        /* physically reorder particles by cell every N steps */
+    /* Soil (SPH_SOIL particles, soil_sph.c).  soil = 0: none of the soil arrays is allocated and
+     * no soil loop runs.  Soil and water do not interact yet: a scene with both is refused. */
+    int soil;                 /* 1: the scene has soil particles (allocates the stress arrays) */
+    double soil_E;            /* Young's modulus [Pa] > 0 */
+    double soil_nu;           /* Poisson's ratio [1] in (0, 0.5) */
+    double soil_phi;          /* friction angle [deg] in [0, 90) */
+    double soil_c;            /* cohesion [Pa] >= 0 */
+    double soil_psi;          /* dilatancy angle [deg] in [0, phi] */
+    double soil_rho;          /* reference soil density [kg m-3] > 0 */
+    double soil_av_alpha;     /* Monaghan artificial viscosity of the soil, alpha [1] */
+    double soil_av_beta;      /* and beta [1]; sound speed: the P-wave speed c_p */
+    double soil_as_eps;       /* artificial stress epsilon [1] (Gray et al. 2001); 0 disables it */
+    double soil_as_n;         /* its exponent n [1], 2.55 in Gray et al. 2001 */
+    int soil_drive;           /* kinematic driver: 1 sets every soil velocity to (shear_rate y, 0) */
+    double soil_shear_rate;   /* shear rate gamma_dot of the driver [s-1] */
 };
 
 /* Diagnostics of the current state. */
@@ -98,7 +114,8 @@ int sph_alloc_particles(struct sim *s, long n, int with_wall_normals);
 
 /* Pointer to a per-particle field of the first n real particles (NULL if absent).
  * Valid until the next call that steps or reallocates.  Names: x y vx vy rho p mass
- * ax ay drho wall_nx wall_ny wall_d (f64); type id (i32). */
+ * ax ay drho wall_nx wall_ny wall_d (f64); type id (i32); with params.soil also the stress
+ * sxx syy szz sxy [Pa] (tension positive), accumulated strain exx eyy exy [1] and gamma_max [1]. */
 double *sph_field_f64(struct sim *s, const char *name);
 int *sph_field_i32(struct sim *s, const char *name);
 long sph_count(const struct sim *s);
@@ -125,7 +142,8 @@ int sph_set_threads(int n);
 /* HDF5 output: the file is written as path + ".part" and renamed to path on close. An
  * XDMF sidecar (path with .xdmf) lists the frames for ParaView.  config_yaml is stored
  * verbatim as the root attribute `config`; fields is a space-separated subset of
- * "vx vy rho p" (x y type id are always written), NULL or "" for all.  close stores
+ * "vx vy rho p" and, in soil scenes, "sxx syy szz sxy gamma_max" (x y type id are always
+ * written), NULL or "" for all (the soil fields only in soil scenes).  close stores
  * `status` ("completed", or the reason the run stopped) as a root attribute. */
 int sph_output_open(struct sim *s, const char *path, const char *config_yaml, const char *fields);
 int sph_output_frame(struct sim *s);

@@ -83,10 +83,32 @@ static int field_table(struct sim *s, struct field_ref *f)
     F(wall_nx, sizeof(double), 1, "wall_nx", 0);
     F(wall_ny, sizeof(double), 1, "wall_ny", 0);
     F(wall_d, sizeof(double), 1, "wall_d", 0);
+    F(sxx, sizeof(double), 1, "sxx", 0);
+    F(syy, sizeof(double), 1, "syy", 0);
+    F(szz, sizeof(double), 1, "szz", 0);
+    F(sxy, sizeof(double), 1, "sxy", 0);
+    F(sxxh, sizeof(double), 1, NULL, 0);
+    F(syyh, sizeof(double), 1, NULL, 0);
+    F(szzh, sizeof(double), 1, NULL, 0);
+    F(sxyh, sizeof(double), 1, NULL, 0);
+    F(dsxx, sizeof(double), 1, NULL, 0);
+    F(dsyy, sizeof(double), 1, NULL, 0);
+    F(dszz, sizeof(double), 1, NULL, 0);
+    F(dsxy, sizeof(double), 1, NULL, 0);
+    F(exx, sizeof(double), 1, "exx", 0);
+    F(eyy, sizeof(double), 1, "eyy", 0);
+    F(exy, sizeof(double), 1, "exy", 0);
+    F(dexx, sizeof(double), 1, NULL, 0);
+    F(deyy, sizeof(double), 1, NULL, 0);
+    F(dexy, sizeof(double), 1, NULL, 0);
+    F(gamma_max, sizeof(double), 1, "gamma_max", 0);
+    F(rsxx, sizeof(double), 0, NULL, 0);
+    F(rsyy, sizeof(double), 0, NULL, 0);
+    F(rsxy, sizeof(double), 0, NULL, 0);
 #undef F
     return k;
 }
-#define FIELD_MAX 32
+#define FIELD_MAX 48
 
 /* Which optional fields this scene needs. */
 static int field_wanted(const struct sim *s, void **ptr)
@@ -96,6 +118,15 @@ static int field_wanted(const struct sim *s, void **ptr)
     if (ptr == (void **)&s->xsx || ptr == (void **)&s->xsy) return s->par.xsph_eps > 0.0;
     if (ptr == (void **)&s->wall_nx || ptr == (void **)&s->wall_ny || ptr == (void **)&s->wall_d)
         return s->with_wall_normals;
+    if (ptr == (void **)&s->rsxx || ptr == (void **)&s->rsyy || ptr == (void **)&s->rsxy)
+        return s->par.soil && s->par.soil_as_eps > 0.0;
+    void **soil[] = { (void **)&s->sxx, (void **)&s->syy, (void **)&s->szz, (void **)&s->sxy,
+                      (void **)&s->sxxh, (void **)&s->syyh, (void **)&s->szzh, (void **)&s->sxyh,
+                      (void **)&s->dsxx, (void **)&s->dsyy, (void **)&s->dszz, (void **)&s->dsxy,
+                      (void **)&s->exx, (void **)&s->eyy, (void **)&s->exy, (void **)&s->dexx,
+                      (void **)&s->deyy, (void **)&s->dexy, (void **)&s->gamma_max };
+    for (size_t k = 0; k < sizeof soil / sizeof soil[0]; k++)
+        if (ptr == soil[k]) return s->par.soil;
     return 1;
 }
 
@@ -194,16 +225,47 @@ static int check_params(struct sim *s, const struct sph_params *p)
     return 0;
 }
 
+#define SIM_DEG (3.14159265358979323846 / 180.0) /* [rad deg-1] */
+
+/* Soil parameters (only checked when the scene has soil). */
+static int check_soil_params(struct sim *s, const struct sph_params *p)
+{
+    const char *fn = "sph_configure";
+    if (!p->soil) return 0;
+    const char *bad = soil_dp_invalid(p->soil_E, p->soil_nu, p->soil_phi * SIM_DEG, p->soil_c,
+                                      p->soil_psi * SIM_DEG);
+    if (bad) return sim_error(s, SPH_EINVAL, "%s: soil %s", fn, bad);
+    if (!(p->soil_rho > 0)) return sim_error(s, SPH_EINVAL, "%s: soil_rho = %g must be > 0", fn, p->soil_rho);
+    if (!(p->soil_av_alpha >= 0 && p->soil_av_beta >= 0))
+        return sim_error(s, SPH_EINVAL, "%s: soil artificial viscosity alpha = %g, beta = %g must be >= 0", fn,
+                         p->soil_av_alpha, p->soil_av_beta);
+    if (!(p->soil_as_eps >= 0 && p->soil_as_eps <= 1))
+        return sim_error(s, SPH_EINVAL, "%s: soil_as_eps = %g must lie in [0, 1]", fn, p->soil_as_eps);
+    if (p->soil_as_eps > 0 && !(p->soil_as_n > 0))
+        return sim_error(s, SPH_EINVAL, "%s: soil_as_n = %g must be > 0", fn, p->soil_as_n);
+    if (!isfinite(p->soil_shear_rate))
+        return sim_error(s, SPH_EINVAL, "%s: soil_shear_rate = %g must be finite", fn, p->soil_shear_rate);
+    if (p->density_mode != SPH_DENSITY_CONTINUITY)
+        return sim_error(s, SPH_EINVAL, "%s: soil needs density_mode continuity (got %d)", fn, p->density_mode);
+    return 0;
+}
+
 int sph_configure(struct sim *s, const struct sph_params *p)
 {
     if (s->n > 0) return sim_error(s, SPH_ESTATE, "sph_configure: call before sph_alloc_particles");
     int rc = check_params(s, p);
+    if (!rc) rc = check_soil_params(s, p);
     if (rc) return rc;
     s->par = *p;
     s->tait_b = p->rho0 * p->c0 * p->c0 / p->gamma; /* B = rho0 c0^2 / gamma */
     s->support = 2.0 * p->h;
     if (s->par.repulsive_r0 <= 0) s->par.repulsive_r0 = p->dx;
     if (s->par.repulsive_d <= 0) s->par.repulsive_d = 0.025 * p->c0 * p->c0; /* ~5 g H for c0 = 10 sqrt(2 g H) */
+    if (p->soil) { /* angles: degrees at the API, radians in soil_dp */
+        soil_dp_init(&s->soil_m, p->soil_E, p->soil_nu, p->soil_phi * SIM_DEG, p->soil_c,
+                     p->soil_psi * SIM_DEG);
+        s->soil_cp = sqrt((s->soil_m.K + 4.0 * s->soil_m.G / 3.0) / p->soil_rho);
+    }
     s->configured = 1;
     return 0;
 }

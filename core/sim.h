@@ -13,6 +13,7 @@
 #include <stddef.h>
 #include "scoursph.h"
 #include "neighbour_cells.h"
+#include "soil_drucker_prager.h"
 
 #define SPH_ERRMSG_LEN 512
 
@@ -34,12 +35,14 @@ struct sim {
     /* derived constants (sph_configure) */
     double tait_b;           /* B = rho0 c0^2 / gamma [Pa] */
     double support;          /* kernel support radius 2h [m] */
+    struct soil_dp soil_m;   /* Drucker-Prager constants of the soil (par.soil) */
+    double soil_cp;          /* P-wave speed sqrt((K + 4G/3) / rho_s) [m s-1] */
 
     /* particles */
     long n;                  /* real particles */
     long n_ghost;            /* ghosts after the real ones */
     long cap;                /* allocated slots */
-    long n_fluid;
+    long n_fluid, n_soil;
     int has_walls, has_repulsive, with_wall_normals;
 
     double *x, *y;           /* position [m] */
@@ -57,6 +60,14 @@ struct sim {
     double *pr2;             /* p / rho^2, per particle, for the symmetric pressure term */
     double *wall_nx, *wall_ny; /* unit normal of the wall surface, into the fluid */
     double *wall_d;          /* distance of the wall particle behind the surface [m] */
+    /* soil (allocated only with par.soil; soil_sph.c) */
+    double *sxx, *syy, *szz, *sxy;      /* Cauchy stress [Pa], tension positive */
+    double *sxxh, *syyh, *szzh, *sxyh;  /* half-step stress (leapfrog) */
+    double *dsxx, *dsyy, *dszz, *dsxy;  /* stress rate [Pa s-1] */
+    double *exx, *eyy, *exy;            /* accumulated strain [1] */
+    double *dexx, *deyy, *dexy;         /* strain rate [s-1] */
+    double *gamma_max;                  /* max shear strain sqrt((exx-eyy)^2 + (2 exy)^2) [1] */
+    double *rsxx, *rsyy, *rsxy;         /* artificial stress R [Pa m6 kg-2] (soil_as_eps > 0) */
     long *ghost_src;         /* source of each ghost (indexed from 0 for slot n) */
     int *ghost_flip;         /* bit 0: vx negated, bit 1: vy negated */
 

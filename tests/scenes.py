@@ -47,3 +47,47 @@ def tank_scene(spacing=0.05, end=0.1, interval=0.05):
         time=dict(end=end),
         output=dict(interval=interval),
     )
+
+
+def soil_material(**extra):
+    """The soil of the soil issue: rho 1800 kg/m3, E = 15 MPa, nu = 0.35, phi = 30 deg."""
+    return dict(dict(density=1800.0, young_modulus=15e6, poisson_ratio=0.35, friction_angle=30.0,
+                     cohesion=50e3), **extra)
+
+
+def shear_scene(*, spacing=0.01, rate=0.01, end=0.01, initial_stress=None, **soil):
+    """Simple shear of a 30 cm x 30 cm soil layer, periodic in x, no gravity, driven by the
+    kinematic driver v = (rate y, 0)."""
+    block = dict(name="soil", material="soil", shape="rectangle", lo=[0.0, 0.0], hi=[0.3, 0.3])
+    if initial_stress is not None:
+        block["initial_stress"] = list(initial_stress)
+    return dict(
+        name="shear",
+        domain=dict(lo=[0.0, 0.0], hi=[0.3, 0.3]),
+        particles=dict(spacing=spacing),
+        gravity=[0.0, 0.0],
+        materials=dict(soil=soil_material(**soil)),
+        blocks=[block],
+        walls=dict(left=dict(type="periodic"), right=dict(type="periodic"), bottom=dict(type="open"),
+                   top=dict(type="open")),
+        kinematics=dict(simple_shear_rate=rate),
+        time=dict(end=end),
+    )
+
+
+def soil_column(*, spacing=0.01, geostatic=True, velocity=(0.0, 0.0), end=0.05, **soil):
+    """A 20 cm soil column under gravity on a no-slip base between free-slip sides, with
+    artificial stress on."""
+    soil = dict(dict(cohesion=1e3, poisson_ratio=0.3, artificial_stress=dict(epsilon=0.5)), **soil)
+    return dict(
+        name="column",
+        domain=dict(lo=[0.0, 0.0], hi=[0.2, 0.2]),
+        particles=dict(spacing=spacing),
+        gravity=[0.0, -9.81],
+        materials=dict(soil=soil_material(**soil)),
+        blocks=[dict(name="soil", material="soil", shape="rectangle", lo=[0.0, 0.0], hi=[0.2, 0.2],
+                     geostatic=geostatic, velocity=list(velocity))],
+        walls=dict(left=dict(type="free_slip"), right=dict(type="free_slip"), bottom=dict(type="no_slip"),
+                   top=dict(type="open")),
+        time=dict(end=end),
+    )

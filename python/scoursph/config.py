@@ -153,6 +153,7 @@ def _check_semantics(cfg: dict) -> None:
                 raise ConfigError(f"blocks[{i}].vertices: a polygon needs vertices ({where})")
             if "lo" in b or "hi" in b:
                 raise ConfigError(f"blocks[{i}]: a polygon takes vertices, not lo/hi")
+    _check_soil(cfg)
     names = [b["name"] for b in cfg["blocks"]]
     dup = {n for n in names if names.count(n) > 1}
     if dup:
@@ -161,6 +162,44 @@ def _check_semantics(cfg: dict) -> None:
     out = cfg.get("output", {})
     if "interval" in out and out["interval"] > t["end"]:
         raise ConfigError(f"output.interval: {out['interval']} s exceeds time.end = {t['end']} s")
+
+
+def _check_soil(cfg: dict) -> None:
+    """Soil blocks, their material and options (soil and water do not interact yet)."""
+    mats = cfg["materials"]
+    kinds = {b["material"] for b in cfg["blocks"]}
+    if "water" in kinds and "water" not in mats:
+        raise ConfigError("materials.water: water blocks need materials.water")
+    if "soil" in kinds and "soil" not in mats:
+        raise ConfigError("materials.soil: soil blocks need materials.soil")
+    if "soil" in kinds and "water" in kinds:
+        raise ConfigError("blocks: a scene with both soil and water blocks is not supported yet "
+                          "(soil-water interaction is not implemented)")
+    if "soil" not in kinds and "kinematics" in cfg:
+        raise ConfigError("kinematics: the kinematic driver moves soil, and the scene has no soil block")
+    if "soil" in mats:
+        m = mats["soil"]
+        if m["dilatancy_angle"] > m["friction_angle"]:
+            raise ConfigError(f"materials.soil.dilatancy_angle: {m['dilatancy_angle']} deg exceeds "
+                              f"friction_angle = {m['friction_angle']} deg")
+    if "soil" in kinds:
+        if cfg["density"] != "continuity":
+            raise ConfigError("density: soil needs the continuity density (got summation)")
+        for side in ("left", "right", "bottom", "top"):
+            if cfg["walls"][side]["type"] == "repulsive":
+                raise ConfigError(f"walls.{side}.type: repulsive walls are not implemented for soil")
+    for i, b in enumerate(cfg["blocks"]):
+        for k in ("geostatic", "initial_stress"):
+            if b["material"] != "soil" and b.get(k):
+                raise ConfigError(f"blocks[{i}].{k}: only soil blocks take {k} ({b['name']} is {b['material']})")
+        if b.get("geostatic") and "initial_stress" in b:
+            raise ConfigError(f"blocks[{i}].initial_stress: give geostatic or initial_stress, not both")
+        if b.get("geostatic") and not cfg["gravity"][1] < 0:
+            raise ConfigError(f"blocks[{i}].geostatic: the geostatic stress needs gravity with g_y < 0")
+    soil_fields = {"sxx", "syy", "szz", "sxy", "gamma_max"}
+    bad = sorted(soil_fields & set(cfg.get("output", {}).get("fields", []))) if "soil" not in kinds else []
+    if bad:
+        raise ConfigError(f"output.fields: {', '.join(bad)} exist only in scenes with soil")
 
 
 def resolve_config(cfg: Mapping, overrides: Iterable[str] = ()) -> dict:

@@ -9,7 +9,7 @@ import numpy as np
 import xarray as xr
 import yaml
 
-FIELD_ORDER = ("x", "y", "vx", "vy", "rho", "p", "type", "id")
+FIELD_ORDER = ("x", "y", "vx", "vy", "rho", "p", "type", "id", "sxx", "syy", "szz", "sxy", "gamma_max")  # soil: only with soil
 
 
 def _attrs(obj) -> dict:

@@ -19,7 +19,8 @@ import numpy as np
 
 from .errors import ConfigError
 
-FLUID, WALL, WALL_REPULSIVE = 0, 1, 2
+FLUID, WALL, WALL_REPULSIVE, SOIL = 0, 1, 2, 3
+STRESS = ("sxx", "syy", "szz", "sxy")
 SIDES = ("left", "right", "bottom", "top")
 
 
@@ -35,8 +36,9 @@ class ParticleSet:
     wall_nx: list = field(default_factory=list)
     wall_ny: list = field(default_factory=list)
     wall_d: list = field(default_factory=list)
+    stress: list = field(default_factory=list)   # (n, 4) initial stress [Pa], zero but for soil
 
-    def add(self, x, y, vx, vy, rho, mass, kind, nx=None, ny=None, d=None):
+    def add(self, x, y, vx, vy, rho, mass, kind, nx=None, ny=None, d=None, stress=None):
         n = len(x)
         self.x.append(np.asarray(x, float))
         self.y.append(np.asarray(y, float))
@@ -49,6 +51,7 @@ class ParticleSet:
         self.wall_nx.append(z if nx is None else np.broadcast_to(np.asarray(nx, float), (n,)))
         self.wall_ny.append(z if ny is None else np.broadcast_to(np.asarray(ny, float), (n,)))
         self.wall_d.append(z if d is None else np.broadcast_to(np.asarray(d, float), (n,)))
+        self.stress.append(np.zeros((n, 4)) if stress is None else np.broadcast_to(np.asarray(stress, float), (n, 4)))
 
     def arrays(self) -> dict:
         out = {}
@@ -56,6 +59,10 @@ class ParticleSet:
             parts = getattr(self, k)
             out[k] = np.concatenate(parts) if parts else np.zeros(0)
         out["type"] = out["type"].astype(np.int32)
+        if np.any(out["type"] == SOIL):
+            st = np.concatenate(self.stress)
+            for k, name in enumerate(STRESS):
+                out[name] = np.ascontiguousarray(st[:, k])
         return out
 
 
@@ -159,11 +166,39 @@ def _mass_scale(cfg) -> float:
     return 1.0
 
 
+def has_soil(cfg) -> bool:
+    return any(b["material"] == "soil" for b in cfg["blocks"])
+
+
+def _water(cfg) -> dict:
+    """The water material; in a soil scene (no water) the wall particles' density stands in."""
+    if "water" in cfg["materials"]:
+        return cfg["materials"]["water"]
+    return dict(density=cfg["materials"]["soil"]["density"], gamma=7.0, background_pressure=0.0,
+                viscosity=0.0, xsph=0.0, sound_speed=1.0, artificial_viscosity={"alpha": 0.0, "beta": 0.0})
+
+
+def soil_initial_stress(cfg, block, poly, py) -> np.ndarray:
+    """(n, 4) initial stress of a soil block: initial_stress, or geostatic
+    s_yy = -rho_s g (H - y), s_xx = s_zz = K0 s_yy, K0 = 1 - sin(phi) unless given."""
+    m = cfg["materials"]["soil"]
+    out = np.zeros((len(py), 4))
+    if "initial_stress" in block:
+        out[:] = block["initial_stress"]
+    elif block.get("geostatic"):
+        k0 = m.get("k0", 1.0 - math.sin(math.radians(m["friction_angle"])))
+        syy = -m["density"] * (-cfg["gravity"][1]) * (poly[:, 1].max() - py)
+        out[:, 0] = k0 * syy
+        out[:, 1] = syy
+        out[:, 2] = k0 * syy
+    return out
+
+
 def _fill_blocks(cfg, ps: ParticleSet, c0: float):
     lo = cfg["domain"]["lo"]
     hi = cfg["domain"]["hi"]
     dx = cfg["particles"]["spacing"]
-    w = cfg["materials"]["water"]
+    w = _water(cfg)
     rho0, gamma = w["density"], w["gamma"]
     gy = cfg["gravity"][1]
     msum = _mass_scale(cfg)
@@ -180,11 +215,18 @@ def _fill_blocks(cfg, ps: ParticleSet, c0: float):
                                   f"({cfg['blocks'][prev]['name']}) near ({lo[0] + (i + .5) * dx:.4g}, "
                                   f"{lo[1] + (j + .5) * dx:.4g}) m")
         vel = b.get("velocity", [0.0, 0.0])
-        if b["material"] == "water":
+        if b["material"] in ("water", "soil"):
             outside = (px < lo[0]) | (px > hi[0]) | (py < lo[1]) | (py > hi[1])
             if outside.any():
-                raise ConfigError(f"blocks[{bi}] ({b['name']}): water extends outside the domain "
+                raise ConfigError(f"blocks[{bi}] ({b['name']}): {b['material']} extends outside the domain "
                                   f"{lo}..{hi}")
+        if b["material"] == "soil":
+            rs = cfg["materials"]["soil"]["density"]
+            vx = vel[0]
+            if "kinematics" in cfg:    # the driver's velocity from the start
+                vx = cfg["kinematics"]["simple_shear_rate"] * py
+            ps.add(px, py, vx, vel[1], rs, rs * dx * dx, SOIL, stress=soil_initial_stress(cfg, b, poly, py))
+        elif b["material"] == "water":
             rho = np.full(px.shape, float(rho0))
             if b.get("hydrostatic", True) and gy < 0:
                 rho = _tait_density(rho0 * (-gy) * (poly[:, 1].max() - py), rho0, c0, gamma)
@@ -199,7 +241,7 @@ def _side_walls(cfg, ps: ParticleSet):
     hi = cfg["domain"]["hi"]
     dx = cfg["particles"]["spacing"]
     h = cfg["particles"]["h_factor"] * dx
-    rho0 = cfg["materials"]["water"]["density"]
+    rho0 = _water(cfg)["density"]
     m = rho0 * dx * dx / _mass_scale(cfg)
     walls = cfg["walls"]
     nl = math.ceil(2.0 * h / dx - 1e-9)
@@ -243,17 +285,31 @@ SIDE_CODE = {"open": 0, "no_slip": 0, "repulsive": 0, "free_slip": 1, "periodic"
 DENSITY_CODE = {"continuity": 0, "summation": 1}
 
 
+def soil_params(cfg) -> dict:
+    """Engine parameters of the soil (soil = 0 and nothing else without soil blocks)."""
+    if not has_soil(cfg):
+        return dict(soil=0)
+    m = cfg["materials"]["soil"]
+    av, ast = m["artificial_viscosity"], m["artificial_stress"]
+    kin = cfg.get("kinematics")
+    return dict(soil=1, soil_E=m["young_modulus"], soil_nu=m["poisson_ratio"], soil_phi=m["friction_angle"],
+                soil_c=m["cohesion"], soil_psi=m["dilatancy_angle"], soil_rho=m["density"],
+                soil_av_alpha=av["alpha"], soil_av_beta=av["beta"], soil_as_eps=ast["epsilon"], soil_as_n=ast["n"],
+                soil_drive=1 if kin else 0, soil_shear_rate=kin["simple_shear_rate"] if kin else 0.0)
+
+
 def build_scene(cfg) -> tuple[dict, dict]:
     """Engine parameters and particle arrays of a resolved config."""
     dx = cfg["particles"]["spacing"]
-    w = cfg["materials"]["water"]
-    c0 = sound_speed(cfg)
+    soil = has_soil(cfg)
+    w = _water(cfg)
+    c0 = sound_speed(cfg) if not soil else 1.0   # no water: the sound limit is not used
     ps = ParticleSet()
     _fill_blocks(cfg, ps, c0)
     _side_walls(cfg, ps)
     arr = ps.arrays()
-    if not np.any(arr["type"] == FLUID):
-        raise ConfigError("blocks: the scene has no water block")
+    if not np.any((arr["type"] == FLUID) | (arr["type"] == SOIL)):
+        raise ConfigError("blocks: the scene has no water or soil block")
     g = list(cfg["gravity"])
     bf = cfg.get("body_force", [0.0, 0.0])
     av = w.get("artificial_viscosity", {"alpha": 0.1, "beta": 0.0})
@@ -272,5 +328,6 @@ def build_scene(cfg) -> tuple[dict, dict]:
         wall_beta_max=cfg.get("no_slip_walls", {}).get("beta_max", 1.5),
         max_density_error=cfg.get("stop", {}).get("max_density_error", 0.1),
         reorder_every=cfg["particles"]["reorder_every"],
+        **soil_params(cfg),
     )
     return params, arr

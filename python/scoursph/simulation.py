@@ -15,7 +15,9 @@ from .scene import build_scene
 
 ffi, lib = _core.ffi, _core.lib
 
-F64_FIELDS = ("x", "y", "vx", "vy", "rho", "p", "mass", "ax", "ay", "drho", "wall_nx", "wall_ny", "wall_d")
+F64_FIELDS = ("x", "y", "vx", "vy", "rho", "p", "mass", "ax", "ay", "drho", "wall_nx", "wall_ny", "wall_d",
+              "sxx", "syy", "szz", "sxy", "exx", "eyy", "exy", "gamma_max")  # soil ones only with soil
+SOIL_OUTPUT = ["sxx", "syy", "szz", "sxy", "gamma_max"]
 I32_FIELDS = ("type", "id")
 SPH_EINVAL, SPH_EUNSTABLE = lib.SPH_EINVAL, lib.SPH_EUNSTABLE
 
@@ -157,7 +159,8 @@ class Simulation:
         if write:
             path = self.output_path(out)
             path.parent.mkdir(parents=True, exist_ok=True)
-            fields = " ".join(self.config.get("output", {}).get("fields", ["vx", "vy", "rho", "p"]))
+            default = ["vx", "vy", "rho", "p"] + (SOIL_OUTPUT if self.params["soil"] else [])
+            fields = " ".join(self.config.get("output", {}).get("fields", default))
             self._check(lib.sph_output_open(self._sim, str(path).encode(), self._config_yaml().encode(),
                                             fields.encode()))
             self._check(lib.sph_output_frame(self._sim))

@@ -62,9 +62,9 @@ properties:
     $ref: "#/$defs/vec2"
     description: extra body acceleration added to gravity, e.g. a pressure-gradient drive [m s-2]
   materials:
+    description: material of each phase; water is needed by water blocks, soil by soil blocks
     type: object
     additionalProperties: false
-    required: [water]
     properties:
       water:
         type: object
@@ -92,6 +92,40 @@ properties:
               alpha: {type: number, minimum: 0, default: 0.1, description: "Monaghan alpha [1]"}
               beta: {type: number, minimum: 0, default: 0.0, description: "Monaghan beta [1]"}
           xsph: {type: number, minimum: 0, maximum: 1, default: 0, description: "XSPH epsilon [1]"}
+      soil:
+        description: >
+          elastic-perfectly plastic Drucker-Prager soil (Bui et al. 2008), plane strain; soil and
+          water do not interact yet, so a scene holds one or the other
+        type: object
+        additionalProperties: false
+        required: [density, young_modulus, poisson_ratio, friction_angle, cohesion]
+        properties:
+          density: {type: number, exclusiveMinimum: 0, description: "soil density rho_s [kg m-3]"}
+          young_modulus: {type: number, exclusiveMinimum: 0, description: "Young's modulus E [Pa]"}
+          poisson_ratio: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5, description: "Poisson's ratio nu [1], in (0, 0.5)"}
+          friction_angle: {type: number, minimum: 0, exclusiveMaximum: 90, description: "friction angle phi [deg], in [0, 90)"}
+          cohesion: {type: number, minimum: 0, description: "cohesion c [Pa]"}
+          dilatancy_angle: {type: number, minimum: 0, exclusiveMaximum: 90, default: 0, description: "dilatancy angle psi [deg], 0 <= psi <= phi"}
+          k0:
+            type: number
+            exclusiveMinimum: 0
+            description: "earth pressure coefficient at rest K0 [1] of the geostatic initial stress; default 1 - sin(phi)"
+          artificial_viscosity:
+            description: Monaghan (1992) artificial viscosity with the P-wave speed sqrt((K + 4G/3)/rho_s)
+            type: object
+            additionalProperties: false
+            default: {alpha: 0.1, beta: 0.0}
+            properties:
+              alpha: {type: number, minimum: 0, default: 0.1, description: "Monaghan alpha [1]"}
+              beta: {type: number, minimum: 0, default: 0.0, description: "Monaghan beta [1]"}
+          artificial_stress:
+            description: Monaghan (2000), Gray et al. (2001) artificial stress against the tensile instability
+            type: object
+            additionalProperties: false
+            default: {epsilon: 0.0, n: 2.55}
+            properties:
+              epsilon: {type: number, minimum: 0, maximum: 1, default: 0.0, description: "epsilon [1]; 0 disables the term"}
+              n: {type: number, exclusiveMinimum: 0, default: 2.55, description: "exponent n of f_ij = W(r)/W(dx) [1]"}
   blocks:
     description: geometry filled with particles on the lattice of spacing dx; blocks must not overlap
     type: array
@@ -102,7 +136,7 @@ properties:
       required: [name, material, shape]
       properties:
         name: {type: string, description: "block name (used in error messages)"}
-        material: {enum: [water, wall], description: "phase filling the block (wall = no-slip dummy particles)"}
+        material: {enum: [water, wall, soil], description: "phase filling the block (wall = no-slip dummy particles)"}
         shape: {enum: [rectangle, polygon]}
         lo: {$ref: "#/$defs/vec2", description: "rectangle lower corner [m]"}
         hi: {$ref: "#/$defs/vec2", description: "rectangle upper corner [m]"}
@@ -116,6 +150,18 @@ properties:
           type: boolean
           default: true
           description: start water at hydrostatic density below the block's top (with gravity)
+        geostatic:
+          type: boolean
+          default: false
+          description: >
+            soil only: start at the geostatic stress s_yy = -rho_s g (H - y), s_xx = s_zz = K0 s_yy
+            below the block's top H (needs gravity)
+        initial_stress:
+          description: "soil only: uniform initial stress [s_xx, s_yy, s_zz, s_xy] [Pa], tension positive (not with geostatic)"
+          type: array
+          items: {type: number}
+          minItems: 4
+          maxItems: 4
   walls:
     type: object
     additionalProperties: false
@@ -151,6 +197,16 @@ properties:
         minItems: 2
         maxItems: 2
         default: [12, 6]
+  kinematics:
+    description: >
+      kinematic driver of the soil: every soil particle gets the velocity (simple_shear_rate y, 0)
+      at every step (its momentum is not integrated), so the soil is sheared at a prescribed rate
+      and only its stress evolves (elastic and plastic simple-shear tests)
+    type: object
+    additionalProperties: false
+    required: [simple_shear_rate]
+    properties:
+      simple_shear_rate: {type: number, description: "shear rate gamma_dot = dvx/dy [s-1]"}
   time:
     type: object
     additionalProperties: false
@@ -167,7 +223,7 @@ properties:
       fields:
         description: particle fields written per frame (x, y, type, id always)
         type: array
-        items: {enum: [x, y, vx, vy, rho, p, type, id]}
+        items: {enum: [x, y, vx, vy, rho, p, type, id, sxx, syy, szz, sxy, gamma_max]}
   stop:
     type: object
     additionalProperties: false

@@ -1,0 +1,250 @@
+/*
+ * soil_sph.c -- SPH discretisation of elastic-plastic Drucker-Prager soil (SPH_SOIL).
+ *
+ * REF1 Bui, Fukagawa, Sako & Ohno (2008), Int. J. Numer. Anal. Meth. Geomech. 32:1537.
+ * REF2 Monaghan (1992), Annu. Rev. Astron. Astrophys. 30:543.
+ * REF3 Monaghan (2000), J. Comput. Phys. 159:290 (artificial stress).
+ * REF4 Gray, Monaghan & Swift (2001), Comput. Methods Appl. Mech. Engrg. 190:6641.
+ *
+ * Velocity gradient over soil neighbours (REF1 Eq. 33):
+ *   L^{ab}_i = \sum_j (m_j/\rho_j) (v^a_j - v^a_i) \partial_b W_{ij}
+ *   strain rate \dot\varepsilon^{ab} = (L^{ab} + L^{ba})/2,  spin w_xy = (L^{xy} - L^{yx})/2.
+ * Stress rate: the Jaumann-rate Drucker-Prager law of soil_drucker_prager.h (REF1 Eq. 27).
+ * Density by continuity (REF2 Eq. 2.14): d\rho_i/dt = \sum_j m_j v_{ij} . \nabla_i W_{ij}.
+ * Momentum (REF1 Eq. 35):
+ *   dv^a_i/dt = \sum_j m_j (\sigma^{ab}_i/\rho_i^2 + \sigma^{ab}_j/\rho_j^2 - \Pi_{ij}\delta^{ab}
+ *               + f_{ij}^n (R^{ab}_i + R^{ab}_j)) \partial_b W_{ij} + g^a
+ *   Pi_ij: Monaghan artificial viscosity (REF2 Eq. 4.1) with the soil's alpha, beta and the
+ *   P-wave speed c_p = sqrt((K + 4G/3)/rho_s) as sound speed (the fastest elastic wave).
+ *   Artificial stress (REF3 Eq. 4.5; REF4 Eqs. 4.7-4.12): f_ij = W(r_ij)/W(dx), and R is
+ *   built in the principal frame, R'^{aa} = -eps sigma'^{aa}/rho^2 where sigma'^{aa} > 0, else
+ *   0, rotated back by theta with tan 2 theta = 2 s_xy/(s_xx - s_yy).
+ * Positions move with v (no XSPH for soil).
+ *
+ * Boundaries: a no-slip dummy wall particle j seen by soil particle i takes i's stress,
+ * density and artificial stress, and the velocity v_j = v_i - beta (v_i - v_wall),
+ * beta = min(beta_max, 1 + d_B/d_A) as for water (REF1 Eq. 38).  Mirror and periodic ghosts
+ * carry the stress of their source (boundary_ghosts.c: shear negated by a mirror).
+ *
+ * Time integration (integrator_leapfrog.c): the stress is kicked like the density, with the
+ * rate evaluated once per step at the predicted state:
+ *   sigma^{n+1/2} = R(sigma^n + dt/2 dsigma^n),  sigma^{n+1} = R(sigma^{n+1/2} + dt/2 dsigma^{n+1})
+ * R the return corrections (tension cracking, then scaling back; soil_dp_return).
+ *
+ * Not in this slice: soil-water interaction (scenes with both phases are refused by
+ * sph_prepare), and soil against repulsive wall particles (refused too).
+ *
+ * Units: stress [Pa], strain [1], rates [s-1], densities [kg m-3], E [Pa], c_p [m s-1].
+ */
+#include <math.h>
+#include "sim.h"
+#include "kernel_cubic.h"
+#include "soil_drucker_prager.h"
+#include "soil_sph.h"
+
+struct soil_ctx {
+    struct kernel_cubic k;
+    double supp2, h, eta2;
+    double alpha_c, beta_av;  /* artificial viscosity with c = c_p */
+    double beta_max, gx, gy;
+    double as_eps, as_n, inv_wdx; /* artificial stress; 1 / W(dx) */
+};
+
+/* R of one stress state in the principal frame, rotated back (REF4 Eqs. 4.8-4.12). */
+static void artificial_stress_one(double eps, double rho, const double sig[4], double r[3])
+{
+    double sxx = sig[0], syy = sig[1], sxy = sig[3];
+    double th = 0.5 * atan2(2.0 * sxy, sxx - syy);
+    double c = cos(th), sn = sin(th), c2 = c * c, s2 = sn * sn, cs = c * sn;
+    double s1 = c2 * sxx + 2.0 * cs * sxy + s2 * syy;   /* principal stresses */
+    double s2p = s2 * sxx - 2.0 * cs * sxy + c2 * syy;
+    double k = -eps / (rho * rho);
+    double r1 = s1 > 0.0 ? k * s1 : 0.0, r2 = s2p > 0.0 ? k * s2p : 0.0;
+    r[0] = c2 * r1 + s2 * r2;
+    r[1] = s2 * r1 + c2 * r2;
+    r[2] = cs * (r1 - r2);
+}
+
+static void artificial_stress_all(struct sim *s, double eps)
+{
+    const long nall = s->n + s->n_ghost;
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < nall; i++) {
+        if (s->type[i] != SPH_SOIL) continue;
+        double sig[4] = { s->sxx[i], s->syy[i], s->szz[i], s->sxy[i] }, r[3];
+        artificial_stress_one(eps, s->rho[i], sig, r);
+        s->rsxx[i] = r[0];
+        s->rsyy[i] = r[1];
+        s->rsxy[i] = r[2];
+    }
+}
+
+/* Accumulated sums of one soil particle. */
+struct soil_acc { double ax, ay, drho, lxx, lxy, lyx, lyy; };
+
+/* What the pair loop needs of one side of a pair: sigma/rho^2 and R. */
+struct soil_side { double sxx, syy, sxy, rxx, ryy, rxy, rho; };
+
+static inline void soil_side_of(const struct sim *s, long j, int with_as, struct soil_side *o)
+{
+    double r = s->rho[j], ir2 = 1.0 / (r * r);
+    o->rho = r;
+    o->sxx = s->sxx[j] * ir2;
+    o->syy = s->syy[j] * ir2;
+    o->sxy = s->sxy[j] * ir2;
+    o->rxx = with_as ? s->rsxx[j] : 0.0;
+    o->ryy = with_as ? s->rsyy[j] : 0.0;
+    o->rxy = with_as ? s->rsxy[j] : 0.0;
+}
+
+/* Pair terms of soil record a with neighbour q (soil or no-slip wall), x_ij = (dx, dy). */
+static void soil_pair(const struct sim *s, const struct soil_ctx *c, const struct pair_data *a,
+                      const struct soil_side *si, const struct pair_data *q, double dx, double dy, double r2,
+                      struct soil_acc *acc)
+{
+    const int with_as = c->as_eps > 0.0;
+    const double r = sqrt(r2);
+    double wij, fw;
+    kernel_cubic_w_grad(&c->k, r * c->k.inv_h, 1.0 / r, &wij, &fw);
+    const double gwx = fw * dx, gwy = fw * dy; /* grad_i W_ij */
+    struct soil_side sj;
+    double vjx = q->vx, vjy = q->vy;
+    if (q->type == SPH_WALL) { /* dummy wall: the soil particle's stress, extrapolated velocity */
+        long j = q->idx;
+        double da = dx * s->wall_nx[j] + dy * s->wall_ny[j] - s->wall_d[j];
+        double beta = da > 0.0 ? 1.0 + s->wall_d[j] / da : c->beta_max; /* Eq. 38, REF1 */
+        beta = beta < c->beta_max ? beta : c->beta_max;
+        vjx = a->vx - beta * (a->vx - q->vx);
+        vjy = a->vy - beta * (a->vy - q->vy);
+        sj = *si;
+    } else {
+        soil_side_of(s, q->idx, with_as, &sj);
+    }
+    const double mj = q->m, volj = mj / sj.rho;
+    const double vjix = vjx - a->vx, vjiy = vjy - a->vy; /* v_j - v_i */
+    acc->lxx += volj * vjix * gwx;
+    acc->lxy += volj * vjix * gwy;
+    acc->lyx += volj * vjiy * gwx;
+    acc->lyy += volj * vjiy * gwy;
+    acc->drho -= mj * (vjix * gwx + vjiy * gwy);
+    double txx = si->sxx + sj.sxx, tyy = si->syy + sj.syy, txy = si->sxy + sj.sxy;
+    if (with_as) { /* REF3 Eq. 4.5 */
+        double fn = pow(wij * c->inv_wdx, c->as_n);
+        txx += fn * (si->rxx + sj.rxx);
+        tyy += fn * (si->ryy + sj.ryy);
+        txy += fn * (si->rxy + sj.rxy);
+    }
+    const double vdotr = -(vjix * dx + vjiy * dy); /* v_ij . x_ij */
+    if (vdotr < 0.0) { /* Monaghan AV, REF2 Eq. 4.1 */
+        double rbar = 0.5 * (si->rho + sj.rho);
+        double phi = c->h * vdotr / (r2 + c->eta2);
+        double pi = (-c->alpha_c * phi + c->beta_av * phi * phi) / rbar;
+        txx -= pi;
+        tyy -= pi;
+    }
+    acc->ax += mj * (txx * gwx + txy * gwy);
+    acc->ay += mj * (txy * gwx + tyy * gwy);
+}
+
+static inline void row_of(const struct cell_grid *g, long k, int dy, long *b, long *e)
+{
+    int cc = g->cell_of[g->list[k]];
+    int cy = cc / g->nx;
+    neighbour_cells_row(g, cc - cy * g->nx, cy, dy, b, e);
+}
+
+/* Gather over the neighbours of soil record ki (fixed cell order), then the rates. */
+static void soil_rates_one(struct sim *s, const struct soil_ctx *c, long ki)
+{
+    const struct pair_data *pd = s->pd, *a = &pd[ki];
+    const long i = a->idx;
+    struct soil_side si;
+    soil_side_of(s, i, c->as_eps > 0.0, &si);
+    struct soil_acc acc = { 0, 0, 0, 0, 0, 0, 0 };
+    for (int dy = -1; dy <= 1; dy++) {
+        long b, e;
+        row_of(&s->grid, ki, dy, &b, &e);
+        for (long kk = b; kk < e; kk++) {
+            const struct pair_data *q = &pd[kk];
+            if (q->type != SPH_SOIL && q->type != SPH_WALL) continue;
+            double ddx = a->x - q->x, ddy = a->y - q->y, r2 = ddx * ddx + ddy * ddy;
+            if (r2 >= c->supp2 || r2 <= 0.0) continue;
+            soil_pair(s, c, a, &si, q, ddx, ddy, r2, &acc);
+        }
+    }
+    s->ax[i] = acc.ax + c->gx;
+    s->ay[i] = acc.ay + c->gy;
+    s->drho[i] = acc.drho;
+    double eps[3] = { acc.lxx, acc.lyy, 0.5 * (acc.lxy + acc.lyx) };
+    double spin = 0.5 * (acc.lxy - acc.lyx);
+    double sig[4] = { s->sxx[i], s->syy[i], s->szz[i], s->sxy[i] }, rate[4];
+    soil_dp_rate(&s->soil_m, sig, eps, spin, rate); /* Jaumann D-P rate, REF1 Eq. 27 */
+    s->dsxx[i] = rate[0];
+    s->dsyy[i] = rate[1];
+    s->dszz[i] = rate[2];
+    s->dsxy[i] = rate[3];
+    s->dexx[i] = eps[0];
+    s->deyy[i] = eps[1];
+    s->dexy[i] = eps[2];
+}
+
+void soil_sph_rates(struct sim *s)
+{
+    const struct sph_params *p = &s->par;
+    struct soil_ctx c;
+    kernel_cubic_init(&c.k, p->h, p->dim);
+    c.supp2 = s->support * s->support;
+    c.h = p->h;
+    c.eta2 = 0.01 * p->h * p->h;
+    c.alpha_c = p->soil_av_alpha * s->soil_cp;
+    c.beta_av = p->soil_av_beta;
+    c.beta_max = p->wall_beta_max;
+    c.gx = p->gravity[0];
+    c.gy = p->gravity[1];
+    c.as_eps = p->soil_as_eps;
+    c.as_n = p->soil_as_n;
+    c.inv_wdx = 1.0 / kernel_cubic_w(&c.k, p->dx * c.k.inv_h);
+    if (c.as_eps > 0.0) artificial_stress_all(s, c.as_eps);
+    const long nall = s->n + s->n_ghost, n = s->n;
+#pragma omp parallel for schedule(static)
+    for (long ki = 0; ki < nall; ki++)
+        if (s->pd[ki].type == SPH_SOIL && s->pd[ki].idx < n) soil_rates_one(s, &c, ki);
+}
+
+static inline void stress_return(const struct sim *s, double *xx, double *yy, double *zz, double *xy)
+{
+    double sig[4] = { *xx, *yy, *zz, *xy };
+    soil_dp_return(&s->soil_m, sig);
+    *xx = sig[0];
+    *yy = sig[1];
+    *zz = sig[2];
+    *xy = sig[3];
+}
+
+void soil_sph_kick_stress(struct sim *s, long i, double half, int to_half)
+{
+    if (to_half) { /* sigma^{n+1/2}, then the prediction sigma^{n+1} for the rate evaluation */
+        s->sxxh[i] = s->sxx[i] + half * s->dsxx[i];
+        s->syyh[i] = s->syy[i] + half * s->dsyy[i];
+        s->szzh[i] = s->szz[i] + half * s->dszz[i];
+        s->sxyh[i] = s->sxy[i] + half * s->dsxy[i];
+        stress_return(s, &s->sxxh[i], &s->syyh[i], &s->szzh[i], &s->sxyh[i]);
+    }
+    s->sxx[i] = s->sxxh[i] + half * s->dsxx[i];
+    s->syy[i] = s->syyh[i] + half * s->dsyy[i];
+    s->szz[i] = s->szzh[i] + half * s->dszz[i];
+    s->sxy[i] = s->sxyh[i] + half * s->dsxy[i];
+    stress_return(s, &s->sxx[i], &s->syy[i], &s->szz[i], &s->sxy[i]);
+    /* accumulated strain: half a step at each kick (it feeds no rate) */
+    s->exx[i] += half * s->dexx[i];
+    s->eyy[i] += half * s->deyy[i];
+    s->exy[i] += half * s->dexy[i];
+    double e3[3] = { s->exx[i], s->eyy[i], s->exy[i] };
+    s->gamma_max[i] = soil_dp_max_shear_strain(e3);
+}
+
+void soil_sph_drive(struct sim *s, long i)
+{
+    s->vx[i] = s->par.soil_shear_rate * s->y[i];
+    s->vy[i] = 0.0;
+}

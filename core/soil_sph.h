@@ -1,0 +1,22 @@
+/*
+ * soil_sph.h -- SPH rates of elastic-plastic soil particles (SPH_SOIL): velocity gradient,
+ * Drucker-Prager stress rate, continuity density, momentum with artificial viscosity and
+ * artificial stress, and the leapfrog updates of the stress.  Equations in soil_sph.c.
+ */
+#ifndef SCOURSPH_SOIL_SPH_H
+#define SCOURSPH_SOIL_SPH_H
+
+struct sim;
+
+/* Acceleration, density rate, strain rate and stress rate of every real soil particle
+ * (needs the pair records of fluid_wcsph_pack and synced ghosts). */
+void soil_sph_rates(struct sim *s);
+
+/* Stress half step of particle i: to = from + half dsigma/dt, then the D-P return
+ * corrections (tension cracking, scaling back). */
+void soil_sph_kick_stress(struct sim *s, long i, double half, int to_half);
+
+/* Kinematic driver (params.soil_drive): v = (shear_rate y, 0) for soil particle i. */
+void soil_sph_drive(struct sim *s, long i);
+
+#endif
