@@ -17,6 +17,7 @@
 #include <string.h>
 #include "sim.h"
 #include "fluid_wcsph.h"
+#include "soil_sph.h"
 #include "output_hdf5.h"
 
 /* Every output field, declared once. */
@@ -27,7 +28,7 @@ static const struct out_field frame_fields[] = {
     { "vx", "m s-1", "x velocity", 0, 0 },
     { "vy", "m s-1", "y velocity", 0, 0 },
     { "rho", "kg m-3", "density", 0, 0 },
-    { "p", "Pa", "pressure", 0, 0 },
+    { "p", "Pa", "pressure (soil: mean stress -I1/3)", 0, 0 },
     { "type", "1", "particle kind (0 fluid, 1 no-slip wall, 2 repulsive wall, 3 soil)", 1, 0 },
     { "id", "1", "particle id", 1, 0 },
     /* soil scenes only (soil = 1) */
@@ -346,6 +347,7 @@ int sph_output_frame(struct sim *s)
     struct sph_output *o = s->out;
     if (!o) return sim_error(s, SPH_ESTATE, "sph_output_frame: no output is open");
     fluid_wcsph_eos(s); /* pressure of the stored (not the predicted) density */
+    if (s->par.soil) soil_sph_pressure(s);
     struct sph_diag d;
     sph_diagnostics(s, &d);
     double row[N_DIAG] = { d.time, (double)d.step, d.dt, d.ekin, d.max_rho_err, d.max_speed, (double)d.n_particles };

@@ -243,6 +243,13 @@ void soil_sph_kick_stress(struct sim *s, long i, double half, int to_half)
     s->gamma_max[i] = soil_dp_max_shear_strain(e3);
 }
 
+void soil_sph_pressure(struct sim *s)
+{
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < s->n; i++)
+        if (s->type[i] == SPH_SOIL) s->p[i] = -(s->sxx[i] + s->syy[i] + s->szz[i]) / 3.0;
+}
+
 void soil_sph_drive(struct sim *s, long i)
 {
     s->vx[i] = s->par.soil_shear_rate * s->y[i];

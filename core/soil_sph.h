@@ -16,6 +16,9 @@ void soil_sph_rates(struct sim *s);
  * corrections (tension cracking, scaling back). */
 void soil_sph_kick_stress(struct sim *s, long i, double half, int to_half);
 
+/* Pressure field of the soil particles for output: p = -I1/3 [Pa] (compression positive). */
+void soil_sph_pressure(struct sim *s);
+
 /* Kinematic driver (params.soil_drive): v = (shear_rate y, 0) for soil particle i. */
 void soil_sph_drive(struct sim *s, long i);
 

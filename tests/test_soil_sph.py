@@ -150,6 +150,7 @@ def test_soil_output_has_the_stress_fields(tmp_path):
         units = {k: v.decode() if isinstance(v, bytes) else v for k, v in units.items()}
         assert units == dict(sxx="Pa", syy="Pa", szz="Pa", sxy="Pa", gamma_max="1")
         np.testing.assert_array_equal(fr["sxy"][:], sim.sxy)
+        np.testing.assert_allclose(fr["p"][:], -(sim.sxx + sim.syy + sim.szz) / 3, rtol=1e-15, atol=0)
     xdmf = path.with_suffix(".xdmf").read_text()
     for k in ("sxx", "syy", "szz", "sxy", "gamma_max"):
         assert f'Attribute Name="{k}"' in xdmf

@@ -535,6 +535,59 @@ static void test_errors(const char *dir)
     remove(path);
 }
 
+/* A soil layer under gravity, periodic in x, on a no-slip wall with a free-slip top mirror,
+ * with artificial stress: the soil arrays, ghosts, walls and output under the sanitizers. */
+static void test_soil(const char *dir)
+{
+    struct sph_params p;
+    sph_params_default(&p);
+    const int nx = 12, ny = 8, nw = 3;
+    p.dx = 0.01;
+    p.h = 0.012;
+    p.gravity[1] = -9.81;
+    p.domain_hi[0] = nx * p.dx;
+    p.domain_hi[1] = ny * p.dx;
+    p.side_lo[0] = p.side_hi[0] = SPH_SIDE_PERIODIC;
+    p.side_hi[1] = SPH_SIDE_FREE_SLIP;
+    p.soil = 1;
+    p.soil_E = 15e6; p.soil_nu = 0.3; p.soil_phi = 30.0; p.soil_c = 1e3; p.soil_psi = 0.0;
+    p.soil_rho = 1800.0; p.soil_av_alpha = 0.1; p.soil_as_eps = 0.5; p.soil_as_n = 2.55;
+    struct sim *s = sph_create();
+    int rc = sph_configure(s, &p);
+    if (!rc) rc = sph_alloc_particles(s, (long)nx * (ny + nw), 1);
+    if (!rc) {
+        double *x = sph_field_f64(s, "x"), *y = sph_field_f64(s, "y"), *m = sph_field_f64(s, "mass");
+        double *rho = sph_field_f64(s, "rho"), *nyw = sph_field_f64(s, "wall_ny"), *d = sph_field_f64(s, "wall_d");
+        double *syy = sph_field_f64(s, "syy");
+        int *type = sph_field_i32(s, "type");
+        for (int j = -nw, k = 0; j < ny; j++)
+            for (int i = 0; i < nx; i++, k++) {
+                x[k] = (i + 0.5) * p.dx;
+                y[k] = (j + 0.5) * p.dx;
+                m[k] = p.soil_rho * p.dx * p.dx;
+                rho[k] = p.soil_rho;
+                type[k] = j < 0 ? SPH_WALL : SPH_SOIL;
+                if (j < 0) { nyw[k] = 1.0; d[k] = -y[k]; }
+                else syy[k] = -p.soil_rho * 9.81 * (ny * p.dx - y[k]);
+            }
+        rc = sph_prepare(s);
+    }
+    char path[600];
+    snprintf(path, sizeof path, "%s/soil.h5", dir);
+    if (!rc) rc = sph_output_open(s, path, "", NULL);
+    if (!rc) rc = sph_step(s, 50);
+    if (!rc) rc = sph_output_frame(s);
+    if (!rc) rc = sph_output_close(s, "completed");
+    CHECK(rc == 0, "soil: layer run failed (%d): %s", rc, sph_errmsg(s));
+    struct sph_diag dg;
+    sph_diagnostics(s, &dg);
+    CHECK(rc == 0 && dg.max_speed < 1e-2, "soil: layer at rest reached |v| = %g m/s", dg.max_speed);
+    sph_destroy(s);
+    remove(path);
+    snprintf(path, sizeof path, "%s/soil.xdmf", dir);
+    remove(path);
+}
+
 int main(void)
 {
     const char *tmp = getenv("TMPDIR");
@@ -556,6 +609,7 @@ int main(void)
     test_neighbours(0);
     test_dambreak(dir);
     test_errors(dir);
+    test_soil(dir);
     rmdir(dir);
     printf("selftest: %d passed, %d failed (threads %d)\n", n_pass, n_fail, sph_set_threads(0));
     return n_fail ? 1 : 0;

@@ -25,6 +25,8 @@ from scoursph import _core
 
 from scenes import shear_scene
 
+from .reference import CONFIG
+
 E, NU = 15e6, 0.35
 G = E / (2 * (1 + NU))
 
@@ -36,7 +38,9 @@ def central(sim):
 @pytest.mark.parametrize("spacing", [0.01, 0.0075])
 def test_elastic_simple_shear_gives_shear_modulus(spacing):
     rate, t = 0.01, 0.01
-    sim = scoursph.Simulation(shear_scene(spacing=spacing, rate=rate, cohesion=1e9))
+    sim = scoursph.Simulation(CONFIG / "validation" / "simple_shear.yaml",
+                              overrides=[f"particles.spacing={spacing}"])
+    assert sim.config["kinematics"]["simple_shear_rate"] == rate
     sim.advance_to(t)
     c = central(sim)
     gamma = rate * sim.time                       # imposed engineering shear strain
