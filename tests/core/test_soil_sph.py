@@ -134,3 +134,29 @@ def test_dummy_wall_extrapolates_the_velocity():
     # d_B = 0.2 dx: d_A = 0.7 dx, beta = 1 + 2/7
     _, _, drho = soil_rates(wall_sim(vi=(0.0, -u), d_b=0.2 * DX))
     assert drho == pytest.approx(M * (1 + 2 / 7) * -u * dwdr(R), rel=1e-12)
+
+
+def test_free_slip_mirror_negates_the_shear_stress():
+    """One soil particle at y = r/2 above a free-slip side at y = 0 sees only its mirror ghost
+    at distance r: normal stresses copied (s_yy pushes off the side), s_xy negated (so the
+    shear term (s_xy,i + s_xy,g)/rho^2 cancels: no shear traction on a free-slip side)."""
+    sim = ffi.gc(lib.sph_create(), lib.sph_destroy)
+    p = ffi.new("struct sph_params *")
+    lib.sph_params_default(p)
+    p.dx, p.h = DX, H
+    p.domain_hi[0] = p.domain_hi[1] = 0.1
+    p.side_lo[1] = lib.SPH_SIDE_FREE_SLIP
+    p.soil, p.soil_E, p.soil_nu, p.soil_phi, p.soil_c, p.soil_rho = 1, E, NU, 30.0, 1e9, RHO
+    p.soil_av_alpha = 0.0
+    assert lib.sph_configure(sim, p) == 0
+    assert lib.sph_alloc_particles(sim, 1, 0) == 0
+    t, s = 1e4, 3e3
+    vals = dict(x=X0, y=0.5 * R, vx=0.2, rho=RHO, mass=M, syy=-t, sxy=s)
+    for k, v in vals.items():
+        lib.sph_field_f64(sim, k.encode())[0] = v
+    lib.sph_field_i32(sim, b"type")[0] = lib.SPH_SOIL
+    assert lib.sph_prepare(sim) == 0, ffi.string(lib.sph_errmsg(sim))
+    ax, ay, drho = (lib.sph_field_f64(sim, n)[0] for n in (b"ax", b"ay", b"drho"))
+    assert ax == 0.0
+    assert ay == pytest.approx(M * 2 * -t / RHO**2 * dwdr(R), rel=1e-12)
+    assert drho == 0.0   # tangential velocity copied: no relative velocity
