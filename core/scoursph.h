@@ -109,7 +109,8 @@ const char *sph_errmsg(const struct sim *s);
 int sph_configure(struct sim *s, const struct sph_params *p);
 
 /* Allocate n particles; their fields are then filled through sph_field_f64/i32.
- * with_wall_normals != 0 allocates wall_nx, wall_ny, wall_d (needed by SPH_WALL). */
+ * with_wall_normals != 0 allocates wall_nx, wall_ny, wall_d (needed by SPH_WALL); the soil
+ * arrays (stress, strain, gamma_max) are allocated when params.soil was set in sph_configure. */
 int sph_alloc_particles(struct sim *s, long n, int with_wall_normals);
 
 /* Pointer to a per-particle field of the first n real particles (NULL if absent).

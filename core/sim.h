@@ -4,8 +4,8 @@
  * Storage is structure-of-arrays.  Slots [0, n) hold real particles (fluid and walls),
  * slots [n, n + n_ghost) hold ghost particles (mirror / periodic images) rebuilt every
  * step from their source particle `ghost_src`.  Optional fields (wall normals, the
- * density-rate arrays of the continuity form, XSPH) are NULL when a scene has no use
- * for them.
+ * density-rate arrays of the continuity form, XSPH, and all soil arrays unless par.soil)
+ * are NULL when a scene has no use for them.
  */
 #ifndef SCOURSPH_SIM_H
 #define SCOURSPH_SIM_H
