@@ -1,6 +1,7 @@
 /*
  * diagnostics.c -- scalar summary of the state (written every output step).
- * The kinetic energy is summed serially in storage order so it does not depend on threads.
+ * The kinetic energy (of every moving phase: water and soil) is summed serially in storage
+ * order so it does not depend on threads.
  */
 #include "sim.h"
 
@@ -8,7 +9,7 @@ int sph_diagnostics(struct sim *s, struct sph_diag *d)
 {
     double ek = 0.0;
     for (long i = 0; i < s->n; i++)
-        if (s->type[i] == SPH_FLUID) ek += 0.5 * s->mass[i] * (s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i]);
+        if (s->type[i] == SPH_FLUID || s->type[i] == SPH_SOIL) ek += 0.5 * s->mass[i] * (s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i]);
     d->time = s->t;
     d->step = s->step;
     d->dt = s->dt_prev > 0 ? s->dt_prev : s->dt;

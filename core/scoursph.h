@@ -92,7 +92,7 @@ struct sph_diag {
     double time;          /* [s] */
     long step;            /* steps taken */
     double dt;            /* last time step [s] */
-    double ekin;          /* kinetic energy of the fluid [J m-1 in 2D] */
+    double ekin;          /* kinetic energy of water and soil [J m-1 in 2D] */
     double max_rho_err;   /* max |rho/rho0 - 1| over fluid [1] */
     double max_speed;     /* max |v| over fluid [m s-1] */
     long n_particles;     /* real particles (fluid + walls) */

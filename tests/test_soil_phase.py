@@ -170,3 +170,13 @@ def test_reader_returns_the_soil_fields(tmp_path):
     ds = scoursph.open_run(sim.run(out=tmp_path)).frame(-1)
     assert ds["sxy"].attrs["units"] == "Pa" and ds["gamma_max"].attrs["units"] == "1"
     assert float(ds["sxy"].max()) > 0
+
+
+def test_kinetic_energy_counts_the_soil():
+    """The diagnostics' kinetic energy is sum m v^2 / 2 over the moving phases, soil included."""
+    sim = scoursph.Simulation(soil_column(geostatic=False, velocity=(0.05, 0.0)))
+    sim.step(20)
+    soil = sim.type == 3
+    expect = 0.5 * np.sum(sim.mass[soil] * (sim.vx[soil] ** 2 + sim.vy[soil] ** 2))
+    assert expect > 0
+    assert sim.diagnostics()["ekin"] == pytest.approx(expect, rel=1e-12)
