@@ -77,19 +77,21 @@ def front_error(T: np.ndarray, Z: np.ndarray, ref_T: np.ndarray, ref_Z: np.ndarr
     The Martin & Moyce data were digitised from a plot and carry an uncertainty of a few
     hundredths in T (see the reference file's header), so each reference point is compared with
     the simulated front anywhere within its horizontal error bar T_r +- t_bar:
-    ``max_r min_{|T - T_r| <= t_bar} |Z(T) - Z_r| / Z_r``.  Sample T finely (0.01) for this.
+    ``max_r min_{|T - T_r| <= t_bar} |Z(T) - Z_r| / Z_r``, with Z(T) interpolated linearly
+    between the samples (so the result does not depend on how often the front was sampled).
     Reference points past the last sample are left out (a shorter run); NaN when no point is
-    compared or one inside the run has no sample within its bar."""
+    compared."""
     T, Z = np.asarray(T, float), np.asarray(Z, float)
     if T.size == 0:
         return math.nan
+    order = np.argsort(T, kind="stable")
+    T, Z = T[order], Z[order]
     worst, compared = 0.0, 0
     for tr, zr in zip(np.asarray(ref_T, float), np.asarray(ref_Z, float)):
-        if not t_min <= tr <= min(t_max, T.max()):
+        if not t_min <= tr <= min(t_max, T[-1]):
             continue
         compared += 1
-        near = np.abs(T - tr) <= t_bar + 1e-9
-        if not near.any():
-            return math.nan
-        worst = max(worst, float(np.min(np.abs(Z[near] - zr)) / zr))
+        lo, hi = max(tr - t_bar, T[0]), min(tr + t_bar, T[-1])
+        tt = np.linspace(lo, hi, 201) if hi > lo else np.array([tr])
+        worst = max(worst, float(np.min(np.abs(np.interp(tt, T, Z) - zr)) / zr))
     return worst if compared else math.nan
