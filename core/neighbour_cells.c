@@ -17,12 +17,14 @@ int neighbour_cells_init(struct cell_grid *g, const double lo[2], const double h
     g->ny = (int)ceil((hi[1] - lo[1]) / size) + 1;
     g->ncell = (long)g->nx * g->ny;
     g->start = calloc((size_t)g->ncell + 1, sizeof *g->start);
-    return g->start ? 0 : -2;
+    g->fill = malloc((size_t)g->ncell * sizeof *g->fill);
+    return g->start && g->fill ? 0 : -2;
 }
 
 void neighbour_cells_free(struct cell_grid *g)
 {
     free(g->start);
+    free(g->fill);
     free(g->list);
     free(g->cell_of);
     memset(g, 0, sizeof *g);
@@ -58,10 +60,8 @@ int neighbour_cells_build(struct cell_grid *g, const double *x, const double *y,
     }
     for (long c = 0; c < g->ncell; c++) start[c + 1] += start[c];
     /* stable scatter: within a cell, indices stay ascending */
-    long *fill = malloc((size_t)g->ncell * sizeof *fill);
-    if (!fill) return -2;
+    long *fill = g->fill;
     memcpy(fill, start, (size_t)g->ncell * sizeof *fill);
     for (long i = 0; i < n; i++) g->list[fill[g->cell_of[i]]++] = i;
-    free(fill);
     return 0;
 }

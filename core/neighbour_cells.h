@@ -16,6 +16,7 @@ struct cell_grid {
     int nx, ny;       /* cells per axis */
     long ncell;
     long *start;      /* ncell + 1 offsets into list */
+    long *fill;       /* ncell scatter cursors (scratch of neighbour_cells_build) */
     long *list;       /* particle indices grouped by cell, ascending within a cell */
     int *cell_of;     /* cell of each particle */
     long cap;         /* capacity of list / cell_of */
