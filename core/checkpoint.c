@@ -6,7 +6,8 @@
  * sim_field_at, so arrays added there later are included without change here) over the real
  * particles [0, n), and the integrator's scalar state (ckpt_scalars: time, step, dt, ...).
  * Ghosts, the cell list and the pair records are rebuilt from these at every step, so they
- * are not stored.  A caller string (`meta`, e.g. the config hash) rides along.
+ * are not stored; only the coupling's drag pairs live from one step into the next kick: they are
+ * rebuilt on reading from the densities of the last rate evaluation (rho_rates, a field).  A caller string (`meta`, e.g. the config hash) rides along.
  *
  * Format (native byte order and sizes, refused on another machine's): "SPHCKPT1", version,
  * a byte-order mark, n, meta, then named records (key, element size, count, bytes) for the
@@ -117,9 +118,6 @@ int sph_checkpoint_write(struct sim *s, const char *path, const char *meta)
     const char *fn = "sph_checkpoint_write";
     if (!s->prepared) return sim_error(s, SPH_ESTATE, "%s: call sph_prepare first", fn);
     if (!path || !*path || strlen(path) > 1000) return sim_error(s, SPH_EINVAL, "%s: bad path", fn);
-    if (s->seep) /* the seepage kicks use the pair lists of the last rate evaluation, not saved */
-        return sim_error(s, SPH_EINVAL, "%s: checkpoints of scenes with water-soil coupling are not supported "
-                         "yet (the drag's pair state would not be restored exactly)", fn);
     char tmp[1024];
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
     struct ckpt_io io = { fopen(tmp, "wb"), 14695981039346656037ull, 0 };
@@ -240,7 +238,7 @@ static int read_body(struct sim *s, struct ckpt_io *io, const char *path, char *
     get(io, &got, sizeof got);
     if (io->bad || got != want) return sim_error(s, SPH_EINVAL, "%s: '%s' is truncated or corrupt", fn, path);
     recount(s);
-    return 0;
+    return sim_restore_coupling(s); /* the drag pair state the next kick uses */
 }
 
 int sph_checkpoint_meta(const char *path, char *meta, long meta_cap)

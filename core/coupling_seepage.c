@@ -472,6 +472,8 @@ int coupling_seepage_pairs(struct sim *s)
     if (!bad) bad = transpose_to_soil(s, c) != 0;
     if (bad) return sim_error(s, SPH_ENOMEM, "coupling_seepage_pairs: out of memory for the pair lists");
     sync_ghosts(s, c);
+    if (s->rho_rates && s->rho_rates != s->rho) /* the densities of these pairs (a checkpoint's rebuild) */
+        memcpy(s->rho_rates, s->rho, (size_t)s->n * sizeof(double));
     return 0;
 }
 
@@ -480,6 +482,19 @@ int coupling_seepage_pairs(struct sim *s)
 static inline double pair_coeff(double kfac, double nw_omega, double v_w, double v_s, double w)
 {
     return kfac * nw_omega * v_w * v_s * w;
+}
+
+/* Drag relaxation rate r_a and pair coefficients of water record k (real slot). */
+static inline void water_coeffs(struct coupling_seepage *c, const struct pair_data *d, long k)
+{
+    const long i = d->idx;
+    const double nf = c->por[i];
+    c->rate[i] = c->kfac * nf * c->omg[i] * c->cov[i] / d->rho; /* r_a = sum_i C_ia / m_a */
+    const double va = d->m / d->rho, nwo = nf * c->omg[i];
+    int np;
+    struct seep_pair *pp = pairs_of(c, k, &np);
+    for (int p = 0; p < np; p++) /* c holds V_i = m_i / rho_i of the soil record (fill_record) */
+        pp[p].c = pair_coeff(c->kfac, nwo, va, pp[p].c, pp[p].w);
 }
 
 void coupling_seepage_water(struct sim *s)
@@ -498,12 +513,7 @@ void coupling_seepage_water(struct sim *s)
         c->fy[i] = (1.0 - nf) * d->m * ay;
         s->ax[i] = nf * (ax + gx + bx);       /* pore water: n_a of the internal force and weight */
         s->ay[i] = nf * (ay + gy + by);
-        c->rate[i] = c->kfac * nf * c->omg[i] * c->cov[i] / d->rho; /* r_a = sum_i C_ia / m_a */
-        const double va = d->m / d->rho, nwo = nf * c->omg[i];
-        int np;
-        struct seep_pair *pp = pairs_of(c, k, &np);
-        for (int p = 0; p < np; p++) /* c holds V_i = m_i / rho_i of the soil record (fill_record) */
-            pp[p].c = pair_coeff(c->kfac, nwo, va, pp[p].c, pp[p].w);
+        water_coeffs(c, d, k);
     }
 }
 
@@ -519,8 +529,9 @@ void coupling_seepage_walls_for_soil(struct sim *s)
     }
 }
 
-/* Pore-pressure share and drag rate of soil record k. */
-static void soil_one(struct sim *s, struct coupling_seepage *c, long k)
+/* Pore-pressure share (force: 1) and drag rate of soil record k. */
+static inline __attribute__((always_inline)) void soil_one(struct sim *s, struct coupling_seepage *c, long k,
+                                                           const int force)
 {
     const struct pair_data *pd = s->pd, *a = &pd[k];
     const long i = a->idx;
@@ -533,16 +544,20 @@ static void soil_one(struct sim *s, struct coupling_seepage *c, long k)
         long j = q->idx;
         const int fl = SEEP_FLIP(pp[p].sf);
         const long src = SEEP_SRC(pp[p].sf);
-        double sh = w / c->cov[j];                  /* share V_i W_ia / S_a, V_i applied below */
-        fx += sh * ((fl & 1) ? -c->fx[src] : c->fx[src]);
-        fy += sh * ((fl & 2) ? -c->fy[src] : c->fy[src]);
+        if (force) {
+            double sh = w / c->cov[j];              /* share V_i W_ia / S_a, V_i applied below */
+            fx += sh * ((fl & 1) ? -c->fx[src] : c->fx[src]);
+            fy += sh * ((fl & 2) ? -c->fy[src] : c->fy[src]);
+        }
         double nwo = c->por[j] * c->omg[j], va = q->m / q->rho;
         sr += nwo * va * w;                          /* sum_a n_a omega_a V_a W_ia */
         pp[p].c = pair_coeff(c->kfac, nwo, va, a->m / a->rho, w);
     }
     double vi_mi = 1.0 / a->rho;                    /* V_i / m_i */
-    s->ax[i] += fx * vi_mi;
-    s->ay[i] += fy * vi_mi;
+    if (force) {
+        s->ax[i] += fx * vi_mi;
+        s->ay[i] += fy * vi_mi;
+    }
     c->rate[i] = c->kfac * sr * vi_mi;              /* r_i = sum_a C_ia / m_i */
 }
 
@@ -556,7 +571,23 @@ void coupling_seepage_soil(struct sim *s)
         if (s->type[d->idx] == SPH_SCREEN) d->type = SPH_SCREEN; /* back to invisible for water */
         if (d->type != SPH_SOIL || d->idx >= n) continue;
         c->rate[d->idx] = 0.0;
-        if (c->cnt[k] > 0) soil_one(s, c, k);
+        if (c->cnt[k] > 0) soil_one(s, c, k, 1);
+        c->por[d->idx] = 1.0 - c->vs_frac * s->rho[d->idx];
+    }
+}
+
+void coupling_seepage_coefficients(struct sim *s)
+{
+    struct coupling_seepage *c = s->seep;
+    const long nall = s->n + s->n_ghost, n = s->n;
+#pragma omp parallel for schedule(static)
+    for (long k = 0; k < nall; k++) { /* the same arithmetic as coupling_seepage_water and _soil */
+        const struct pair_data *d = &s->pd[k];
+        if (d->idx >= n) continue;
+        if (d->type == SPH_FLUID) water_coeffs(c, d, k);
+        if (d->type != SPH_SOIL) continue;
+        c->rate[d->idx] = 0.0;
+        if (c->cnt[k] > 0) soil_one(s, c, k, 0);
         c->por[d->idx] = 1.0 - c->vs_frac * s->rho[d->idx];
     }
 }

@@ -49,6 +49,10 @@ void coupling_seepage_walls_for_soil(struct sim *s);
 /* After soil_sph_rates: the skeleton gathers the pore-pressure share; drag rates of the soil. */
 void coupling_seepage_soil(struct sim *s);
 
+/* After coupling_seepage_pairs, without rates: the drag coefficients and relaxation rates that
+ * coupling_seepage_water and _soil set, bitwise (a checkpoint's rebuild, sim_restore_coupling). */
+void coupling_seepage_coefficients(struct sim *s);
+
 /* Implicit drag over a kick: from slot velocities (vx, vy) + tau a, the velocity change of
  * every real water and soil slot into dvh; with tau2 > 0 also over tau2 into dvp. */
 void coupling_seepage_kick(struct sim *s, const double *vx, const double *vy, double tau, double tau2);

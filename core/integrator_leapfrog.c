@@ -26,6 +26,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include "sim.h"
 #include "boundary_ghosts.h"
@@ -69,6 +70,30 @@ static int evaluate_rates(struct sim *s)
     if (s->par.soil && (rc = soil_sph_rates(s))) return rc;
     if (s->seep) coupling_seepage_soil(s);
     return 0;
+}
+
+int sim_restore_coupling(struct sim *s)
+{
+    if (!s->seep) return 0;
+    /* the evaluation saw these positions in this order (a reorder precedes it) and the
+     * densities rho_rates; pressure and density of the step's end are put back after */
+    const long n = s->n;
+    double *keep = malloc(2 * (size_t)n * sizeof *keep);
+    if (!keep) return sim_error(s, SPH_ENOMEM, "sim_restore_coupling: out of memory");
+    memcpy(keep, s->rho, (size_t)n * sizeof *keep);
+    memcpy(keep + n, s->p, (size_t)n * sizeof *keep);
+    memcpy(s->rho, s->rho_rates, (size_t)n * sizeof *keep);
+    int rc = boundary_ghosts_build(s);
+    long bad = -1;
+    if (!rc && neighbour_cells_build(&s->grid, s->x, s->y, s->n + s->n_ghost, &bad))
+        rc = sim_error(s, SPH_EINVAL, "sim_restore_coupling: the checkpoint's particles do not fit the search grid");
+    if (!rc) rc = fluid_wcsph_pack(s);
+    if (!rc) rc = coupling_seepage_pairs(s);
+    if (!rc) coupling_seepage_coefficients(s);
+    memcpy(s->rho, keep, (size_t)n * sizeof *keep);
+    memcpy(s->p, keep + n, (size_t)n * sizeof *keep);
+    free(keep);
+    return rc;
 }
 
 static double stability_limit(const struct sim *s, double amax, double *lim)

@@ -109,6 +109,7 @@ static int field_table(struct sim *s, struct sim_field *f)
     F(rsyy, sizeof(double), 0, NULL, 0);
     F(rsxy, sizeof(double), 0, NULL, 0);
     F(body, sizeof(int), 1, "body", 1);
+    F(rho_rates, sizeof(double), 1, NULL, 0);
 #undef F
     return k;
 }
@@ -134,6 +135,7 @@ static int field_wanted(const struct sim *s, void **ptr)
     if (ptr == (void **)&s->rsxx || ptr == (void **)&s->rsyy || ptr == (void **)&s->rsxy)
         return s->par.soil && s->par.soil_as_eps > 0.0;
     if (ptr == (void **)&s->body) return s->par.n_bodies > 0;
+    if (ptr == (void **)&s->rho_rates) return s->par.seepage;
     void **soil[] = { (void **)&s->sxx, (void **)&s->syy, (void **)&s->szz, (void **)&s->sxy,
                       (void **)&s->sxxh, (void **)&s->syyh, (void **)&s->szzh, (void **)&s->sxyh,
                       (void **)&s->dsxx, (void **)&s->dsyy, (void **)&s->dszz, (void **)&s->dsxy,

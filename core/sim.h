@@ -87,6 +87,8 @@ struct sim {
     /* water-soil coupling (allocated only with par.seepage and both phases; coupling_seepage.c) */
     struct coupling_seepage *seep;
     double *porosity;        /* porosity n per slot (water: seen by it; soil), or NULL [1] */
+    double *rho_rates;       /* density the last rate evaluation saw (par.seepage; the drag pair
+                              * state of the next kick is rebuilt from it after a checkpoint) */
     int has_screens;         /* SPH_SCREEN particles present */
     long *ghost_src;         /* source of each ghost (indexed from 0 for slot n) */
     int *ghost_flip;         /* bit 0: vx negated, bit 1: vy negated */
@@ -144,5 +146,10 @@ void sim_move_slot(struct sim *s, long dst, long src);
 
 /* Permute real particles [0, n) by `order` (new slot k holds old particle order[k]). */
 int sim_permute(struct sim *s, const long *order);
+
+/* After a checkpoint read of a coupled scene: rebuild the pair lists and drag coefficients of
+ * the last rate evaluation (the next kick uses them) from the state that evaluation saw
+ * (integrator_leapfrog.c). */
+int sim_restore_coupling(struct sim *s);
 
 #endif

@@ -178,8 +178,17 @@ def _seepage():
     return cfg
 
 
-@pytest.mark.parametrize("make, every, stop", [(_jet, 200, 700), (_footing, 30, 100)],
-                         ids=["emitter_outflow", "rigid_body"])
+def _scour():
+    """Scour case B1 at 0.02 m: coupling, geostatic soil, reservoir feed, weirs and the overflow
+    emitter, which starts at 0.02 s, before the cut."""
+    cfg = yaml.safe_load((REPO / "config" / "scour" / "B1.yaml").read_text())
+    cfg["scour"].update(spacing=0.02, sea_length=0.3, seepage_time=0.02, overflow_time=0.04)
+    return cfg
+
+
+@pytest.mark.parametrize("make, every, stop", [(_jet, 200, 700), (_footing, 30, 100), (_seepage, 40, 130),
+                                               (_scour, 150, 620)],
+                         ids=["emitter_outflow", "rigid_body", "coupling", "scour_overflow"])
 def test_resume_with_emitters_bodies_and_coupling_is_bitwise(tmp_path, make, every, stop):
     """Emitter travel and counts, outflow counts, body displacement (checkpoint scalars), the
     coupling's state and the /bodies and /probes series all continue as if never stopped."""
@@ -205,12 +214,3 @@ def test_resume_with_emitters_bodies_and_coupling_is_bitwise(tmp_path, make, eve
                     g.visititems(lambda k, v: out.__setitem__(k, v[...].tobytes()) if isinstance(v, h5py.Dataset) else None)
                     return out
                 assert items(a[grp]) == items(b[grp])
-
-
-def test_checkpoint_of_a_coupled_scene_is_refused(tmp_path):
-    """Water-soil coupling keeps pair state between steps that a checkpoint does not hold, so
-    writing one is refused with the reason instead of resuming to a different result."""
-    sim = scoursph.Simulation(_seepage())
-    sim.step(2)
-    with pytest.raises(scoursph.ScourSphError, match="coupling"):
-        sim.write_checkpoint(tmp_path / "c.ckpt")

@@ -4,7 +4,6 @@ from __future__ import annotations
 import json
 import os
 import time as _time
-import warnings
 from pathlib import Path
 from typing import Callable, Iterable, Mapping
 
@@ -346,10 +345,6 @@ class Simulation:
             k = self._open_output(path, fields, resume, ckpt)
         self._record_bodies()
         every = int(checkpoint_every) if write else 0
-        if every and self.params.get("seepage"):
-            warnings.warn("checkpoints are not supported with water-soil coupling yet: this run writes none "
-                          "(a killed run restarts from the beginning)", stacklevel=2)
-            every = 0
         next_ckpt = (self.steps // every + 1) * every if every else None
         try:
             while self.time < t_end * (1 - 1e-12):
