@@ -1,4 +1,4 @@
-# scoursph -- top-level tasks.  Quick start: `make demo` (dam break + figure), `make test`.
+# scoursph -- top-level tasks.  Main job: `make study` (the default scour study); `make demo` (dam break + figure), `make test`.
 # Every target that needs Python first runs scripts/bootstrap.sh (quick once done).
 
 PY        := .venv/bin/python
@@ -23,7 +23,7 @@ SNAKEMAKE := .venv/bin/snakemake
 
 .PHONY: all setup demo test bench check-asan clean distclean study smoke bench-workflow
 
-all: demo
+all: study
 
 setup:
 	bash scripts/bootstrap.sh
