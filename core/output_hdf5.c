@@ -13,6 +13,8 @@
  *                          attributes number (1..), width [m] and velocity [m s-1]
  *   /probes/x, y, <q>      with probes (sph_set_probes): positions, and per quantity (p, sxx,
  *                          syy, sxy, porosity) an extendible frame x probe dataset (probes.c)
+ *   /gauges/x, y_lo, y_hi, level  with gauges (sph_set_gauges): their lines, and the water
+ *                          level [m] as an extendible frame x gauge dataset (gauges.c)
  * Each dataset carries `units` (UDUNITS) and `long_name`.  After every frame the file is
  * flushed and the XDMF sidecar (PATH with .xdmf) is rewritten atomically, so a run that is
  * killed keeps every finished frame readable.  A resumed run (checkpoint.c) reopens the
@@ -28,6 +30,7 @@
 #include "output_hdf5.h"
 #include "rigid_body.h"
 #include "probes.h"
+#include "gauges.h"
 
 /* Every output field, declared once. */
 struct out_field { const char *name; const char *units; const char *long_name; int is_int; int soil; };
@@ -82,6 +85,7 @@ struct sph_output {
     hid_t *body_ds;          /* n_bodies x N_BODY_FIELDS datasets (NULL without bodies) */
     int n_bodies;
     hid_t probe[PROBE_NQ];   /* /probes/<q>, frames x probes (0 without probes) */
+    hid_t gauge;             /* /gauges/level, frames x gauges (0 without gauges) */
     int wanted[N_FRAME_FIELDS];
 };
 
@@ -272,6 +276,57 @@ static int append_probes(const struct sim *s, struct sph_output *o, long row)
     return rc;
 }
 
+/* /gauges: lines x, y_lo, y_hi [m] and the extendible (frame x gauge) level [m]. */
+static int make_gauges(hid_t file, const struct sim *s, hid_t *ds)
+{
+    hid_t g = H5Gcreate2(file, "gauges", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) return -1;
+    int rc = 0;
+    hsize_t ng = (hsize_t)s->n_gauge;
+    double *v = malloc(ng * sizeof *v);
+    static const struct out_field line[3] = {
+        { "x", "m", "gauge x position", 0, 0 }, { "y_lo", "m", "gauge line bottom", 0, 0 },
+        { "y_hi", "m", "gauge line top", 0, 0 } };
+    for (int a = 0; a < 3 && v; a++) {
+        for (hsize_t k = 0; k < ng; k++) v[k] = s->gauge_xyy[3 * k + a];
+        rc |= write_dataset(g, &line[a], v, ng);
+    }
+    if (!v) rc = -1;
+    free(v);
+    hsize_t dim[2] = { 0, ng }, maxdim[2] = { H5S_UNLIMITED, ng }, chunk[2] = { 64, ng };
+    if (!rc) {
+        hid_t sp = H5Screate_simple(2, dim, maxdim), pl = H5Pcreate(H5P_DATASET_CREATE);
+        H5Pset_chunk(pl, 2, chunk);
+        *ds = H5Dcreate2(g, "level", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, pl, H5P_DEFAULT);
+        H5Pclose(pl);
+        H5Sclose(sp);
+        struct out_field f = { "level", "m", "water level", 0, 0 };
+        rc = *ds < 0 ? -1 : label(*ds, &f);
+    }
+    H5Gclose(g);
+    return rc;
+}
+
+/* Row `row` of /gauges/level: the gauges' levels now. */
+static int append_gauges(const struct sim *s, struct sph_output *o, long row)
+{
+    hsize_t ng = (hsize_t)s->n_gauge, size[2] = { (hsize_t)row + 1, ng }, start[2] = { (hsize_t)row, 0 };
+    hsize_t count[2] = { 1, ng };
+    double *v = malloc(ng * sizeof *v);
+    if (!v) return -1;
+    for (hsize_t k = 0; k < ng; k++) v[k] = gauges_level(s, (int)k);
+    int rc = H5Dset_extent(o->gauge, size) < 0 ? -1 : 0;
+    if (!rc) {
+        hid_t fs = H5Dget_space(o->gauge), ms = H5Screate_simple(2, count, NULL);
+        H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL);
+        if (H5Dwrite(o->gauge, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, v) < 0) rc = -1;
+        H5Sclose(ms);
+        H5Sclose(fs);
+    }
+    free(v);
+    return rc;
+}
+
 static void free_output(struct sph_output *o)
 {
     if (!o) return;
@@ -280,6 +335,7 @@ static void free_output(struct sph_output *o)
         if (o->diag[k] > 0) H5Dclose(o->diag[k]);
     for (int q = 0; q < PROBE_NQ; q++)
         if (o->probe[q] > 0) H5Dclose(o->probe[q]);
+    if (o->gauge > 0) H5Dclose(o->gauge);
     if (o->file > 0) H5Fclose(o->file);
     free(o->times);
     free(o->counts);
@@ -368,6 +424,7 @@ int sph_output_open(struct sim *s, const char *path, const char *config_yaml, co
     if (d >= 0) H5Gclose(d);
     if (!rc && s->par.n_bodies > 0) rc = open_body_series(s, o);
     if (!rc && s->n_probe > 0) rc = make_probes(o->file, s, o->probe);
+    if (!rc && s->n_gauge > 0) rc = make_gauges(o->file, s, &o->gauge);
     if (rc || g < 0 || d < 0) {
         remove(o->part);
         free_output(o);
@@ -415,6 +472,10 @@ static int reopen_series(struct sim *s, struct sph_output *o)
         snprintf(name, sizeof name, "probes/%s", probe_names[q]);
         o->probe[q] = H5Dopen2(o->file, name, H5P_DEFAULT);
         if (o->probe[q] < 0) rc = -1;
+    }
+    if (s->n_gauge > 0 && !rc) {
+        o->gauge = H5Dopen2(o->file, "gauges/level", H5P_DEFAULT);
+        if (o->gauge < 0) rc = -1;
     }
     return rc;
 }
@@ -464,6 +525,7 @@ static int truncate_frames(struct sph_output *o, long step)
     for (long k = 0; k < (long)o->n_bodies * (long)N_BODY_FIELDS && !rc; k++) rc = cut_rows(o->body_ds[k], rows);
     for (int q = 0; q < PROBE_NQ && !rc; q++)
         if (o->probe[q] > 0) rc = cut_rows(o->probe[q], rows);
+    if (!rc && o->gauge > 0) rc = cut_rows(o->gauge, rows);
     return rc;
 }
 
@@ -628,6 +690,7 @@ int sph_output_frame(struct sim *s)
     for (size_t k = 0; k < N_DIAG && !rc; k++) rc = append_diag(o->diag[k], &diag_fields[k], o->nframes, row[k]);
     if (!rc) rc = append_body_rows(s, o);
     if (!rc && s->n_probe > 0) rc = append_probes(s, o, o->nframes);
+    if (!rc && s->n_gauge > 0) rc = append_gauges(s, o, o->nframes);
     if (!rc) rc = remember_frame(o, s->t, s->n);
     if (!rc && H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0) rc = -1;
     if (!rc) rc = write_xdmf(o, 0);
@@ -645,6 +708,7 @@ int sph_output_close(struct sim *s, const char *status)
     close_body_series(o);
     for (int q = 0; q < PROBE_NQ; q++)
         if (o->probe[q] > 0) { H5Dclose(o->probe[q]); o->probe[q] = 0; }
+    if (o->gauge > 0) { H5Dclose(o->gauge); o->gauge = 0; }
     herr_t st = H5Fclose(o->file);
     o->file = 0;
     int rc = 0;

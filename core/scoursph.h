@@ -179,6 +179,13 @@ int sph_output_open(struct sim *s, const char *path, const char *config_yaml, co
  * 2h; probes.c).  sph_probe_values gives the five values of probe k now. */
 int sph_set_probes(struct sim *s, int n, const double *xy);
 int sph_probe_values(struct sim *s, int k, double *out5);
+/* Water-level gauges: n vertical lines xyy = {x0, ylo0, yhi0, x1, ...} [m] (copied; set after
+ * sph_configure, before sph_output_open).  Every output frame appends a row to /gauges/level
+ * (frame x gauge): the free-surface elevation on the line from the water's colour function,
+ * y_lo + integral of sum_a V_a W over [y_lo, y_hi] (gauges.c), so two gauges record the head
+ * difference between a reservoir and an outflow basin.  sph_gauge_level gives gauge k now. */
+int sph_set_gauges(struct sim *s, int n, const double *xyy);
+int sph_gauge_level(struct sim *s, int k, double *level);
 int sph_output_frame(struct sim *s);
 int sph_output_close(struct sim *s, const char *status);
 /* Continue the output of a run that stopped (after sph_checkpoint_read): reopen path + ".part",

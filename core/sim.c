@@ -18,6 +18,7 @@
 #include "emitter.h"
 #include "coupling_seepage.h"
 #include "probes.h"
+#include "gauges.h"
 
 int sim_error(struct sim *s, int code, const char *fmt, ...)
 {
@@ -155,6 +156,7 @@ void sph_destroy(struct sim *s)
     for (int k = 0; k < nf; k++) free(*f[k].ptr);
     coupling_seepage_free(s);
     free(s->probe_xy);
+    free(s->gauge_xyy);
     free(s->ghost_src);
     free(s->ghost_flip);
     rigid_body_free(s);
@@ -401,6 +403,37 @@ int sph_probe_values(struct sim *s, int k, double *out5)
 {
     if (k < 0 || k >= s->n_probe || !out5) return sim_error(s, SPH_EINVAL, "sph_probe_values: no probe %d", k);
     probes_eval(s, k, out5);
+    return 0;
+}
+
+int sph_set_gauges(struct sim *s, int n, const double *xyy)
+{
+    const char *fn = "sph_set_gauges";
+    if (s->out) return sim_error(s, SPH_ESTATE, "%s: set gauges before sph_output_open", fn);
+    if (!s->configured) return sim_error(s, SPH_ESTATE, "%s: configure first (the gauges need dx)", fn);
+    if (n < 0 || n > 1000 || (n > 0 && !xyy))
+        return sim_error(s, SPH_EINVAL, "%s: n = %d gauges (0..1000, with lines)", fn, n);
+    for (int k = 0; k < n; k++) {
+        const double *g = xyy + 3 * k;
+        if (!isfinite(g[0]) || !isfinite(g[1]) || !isfinite(g[2]) || !(g[2] > g[1]))
+            return sim_error(s, SPH_EINVAL, "%s: gauge %d: x = %g, y from %g to %g (finite, y_hi > y_lo)", fn, k,
+                             g[0], g[1], g[2]);
+        if ((g[2] - g[1]) / s->par.dx > 1e6)
+            return sim_error(s, SPH_EINVAL, "%s: gauge %d spans %g m, over 1e6 particle spacings", fn, k, g[2] - g[1]);
+    }
+    double *p = n ? malloc((size_t)n * 3 * sizeof *p) : NULL;
+    if (n && !p) return sim_error(s, SPH_ENOMEM, "%s: out of memory", fn);
+    if (n) memcpy(p, xyy, (size_t)n * 3 * sizeof *p);
+    free(s->gauge_xyy);
+    s->gauge_xyy = p;
+    s->n_gauge = n;
+    return 0;
+}
+
+int sph_gauge_level(struct sim *s, int k, double *level)
+{
+    if (k < 0 || k >= s->n_gauge || !level) return sim_error(s, SPH_EINVAL, "sph_gauge_level: no gauge %d", k);
+    *level = gauges_level(s, k);
     return 0;
 }
 

@@ -112,6 +112,8 @@ struct sim {
 
     int n_probe;             /* probes (sph_set_probes), recorded by the output */
     double *probe_xy;        /* their positions x0 y0 x1 y1 ... [m] */
+    int n_gauge;             /* water-level gauges (sph_set_gauges), recorded by the output */
+    double *gauge_xyy;       /* their lines x0 ylo0 yhi0 x1 ... [m] */
 
     struct sph_output *out;
     char errmsg[SPH_ERRMSG_LEN];

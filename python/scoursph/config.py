@@ -167,6 +167,15 @@ def _check_semantics(cfg: dict) -> None:
     for i, q in enumerate(cfg.get("probes", [])):
         if not all(lo[a] <= q["at"][a] <= hi[a] for a in range(2)):
             raise ConfigError(f"probes[{i}].at: {q['name']} at {q['at']} lies outside the domain {lo}..{hi}")
+    gnames = [q["name"] for q in cfg.get("gauges", [])]
+    dup = sorted({n for n in gnames if gnames.count(n) > 1})
+    if dup:
+        raise ConfigError(f"gauges: gauge names must be unique (repeated: {', '.join(dup)})")
+    for i, q in enumerate(cfg.get("gauges", [])):
+        if not q["y"][1] > q["y"][0]:
+            raise ConfigError(f"gauges[{i}].y: {q['name']}: the top {q['y'][1]} must lie above the bottom {q['y'][0]}")
+        if not (lo[0] <= q["x"] <= hi[0] and lo[1] <= q["y"][0] and q["y"][1] <= hi[1]):
+            raise ConfigError(f"gauges[{i}]: {q['name']} (x {q['x']}, y {q['y']}) lies outside the domain {lo}..{hi}")
     names = [b["name"] for b in cfg["blocks"]]
     dup = {n for n in names if names.count(n) > 1}
     if dup:

@@ -136,6 +136,22 @@ class Run:
                           x=("probe", g["x"][...], _attrs(g["x"])), y=("probe", g["y"][...], _attrs(g["y"])))
         return xr.Dataset(data, coords=coords, attrs={"source": "scoursph probes", "path": str(self.path)})
 
+    def gauges(self) -> xr.Dataset:
+        """The water-level gauges' time series as a (time, gauge) dataset: level [m], with
+        coordinates gauge (names from the config), x, y_lo, y_hi."""
+        names = [q["name"] for q in self.config.get("gauges", [])]
+        with h5py.File(self.path, "r") as f:
+            if "gauges" not in f:
+                raise KeyError(f"{self.path} has no gauges (the config lists none)")
+            g = f["gauges"]
+            t = f["diagnostics"]["time"][...]
+            lvl = g["level"][...]
+            coords = dict(time=("time", t[: lvl.shape[0]], {"units": "s", "long_name": "simulated time"}),
+                          gauge=("gauge", names or [f"gauge{k}" for k in range(lvl.shape[1])]),
+                          **{k: ("gauge", g[k][...], _attrs(g[k])) for k in ("x", "y_lo", "y_hi")})
+            data = dict(level=xr.Variable(("time", "gauge"), lvl, attrs=_attrs(g["level"])))
+        return xr.Dataset(data, coords=coords, attrs={"source": "scoursph gauges", "path": str(self.path)})
+
     def to_dataset(self) -> xr.Dataset:
         """All frames stacked as (time, particle); particles missing from a frame are NaN."""
         frames = list(self.frames())

@@ -100,3 +100,14 @@ def probe_gradient(probes, upper: str, lower: str, rho_w: float = 1000.0, g: flo
     i = ((a.p / (rho_w * g) + float(a.y)) - (b.p / (rho_w * g) + float(b.y))) / dist
     i.attrs = dict(units="1", long_name=f"hydraulic gradient {upper} -> {lower}")
     return i.drop_vars([v for v in ("probe", "x", "y") if v in i.coords])
+
+
+def head_difference(gauges, upstream: str, downstream: str):
+    """Head difference [m] between two water-level gauges of a run (``run.gauges()``, a
+    (time, gauge) dataset): level(upstream) - level(downstream), a time series with units.  In
+    still water both free surfaces are at atmospheric pressure, so the difference of their
+    levels is the difference of hydraulic head that drives the seepage between them."""
+    d = gauges["level"].sel(gauge=upstream) - gauges["level"].sel(gauge=downstream)
+    d = d.drop_vars([c for c in ("gauge", "x", "y_lo", "y_hi") if c in d.coords])
+    d.attrs = dict(units="m", long_name=f"head difference {upstream} - {downstream}")
+    return d.rename("head_difference")

@@ -113,6 +113,10 @@ class Simulation:
         if probes:
             xy = ffi.new("double[]", [c for q in probes for c in q["at"]])
             self._check(lib.sph_set_probes(self._sim, len(probes), xy))
+        gauges = cfg.get("gauges", [])
+        if gauges:
+            xyy = ffi.new("double[]", [c for q in gauges for c in (q["x"], *q["y"])])
+            self._check(lib.sph_set_gauges(self._sim, len(gauges), xyy))
         self.wall_time = 0.0          # stepping wall time [s] (earlier attempts of a resumed run included)
         self.wall_before = 0.0        # wall time of earlier attempts of a resumed run [s]
         self.resumed_from_step = None
@@ -218,6 +222,15 @@ class Simulation:
         for k, q in enumerate(self.config.get("probes", [])):
             self._check(lib.sph_probe_values(self._sim, k, v))
             out[q["name"]] = dict(zip(("p", "sxx", "syy", "sxy", "porosity"), list(v)))
+        return out
+
+    def gauge_levels(self) -> dict:
+        """The gauges' water levels now: {name: level [m]} (core/gauges.c)."""
+        v = ffi.new("double *")
+        out = {}
+        for k, q in enumerate(self.config.get("gauges", [])):
+            self._check(lib.sph_gauge_level(self._sim, k, v))
+            out[q["name"]] = v[0]
         return out
 
     def diagnostics(self) -> dict:

@@ -240,6 +240,24 @@ properties:
       properties:
         name: {type: string, pattern: "^[A-Za-z0-9_.-]+$", description: "probe name"}
         at: {$ref: "#/$defs/vec2", description: "position [m]"}
+  gauges:
+    description: >
+      named water-level gauges (e.g. the reservoir and the outflow basin): vertical lines on
+      which every output frame records the free-surface elevation of the water, from its SPH
+      colour function, into /gauges/level of the output (run.gauges() reads them as a time x
+      gauge dataset; two gauges give the head difference).  The line must start in the water,
+      at least 2h above a floor and 2h from side walls, and end above the surface
+    type: array
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, x, y]
+      properties:
+        name: {type: string, pattern: "^[A-Za-z0-9_.-]+$", description: "gauge name"}
+        x: {type: number, description: "x position of the line [m]"}
+        y:
+          $ref: "#/$defs/vec2"
+          description: "bottom and top of the line [m], bottom below the water surface, top above it"
   emitters:
     description: >
       water inflows: particles created at a fixed rate and velocity.  Each emitter is an inlet
