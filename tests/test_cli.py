@@ -126,7 +126,7 @@ def test_bench_small(tmp_path):
 def test_bench_seepage_row(tmp_path):
     """The coupled Darcy permeameter row of the benchmark: counts per phase, speed, k error."""
     r = bench.seepage_run(0.01, 1, t_end=0.2)
-    assert r["status"] == "ok" and r["water"] > 0 and r["soil"] == 100 and r["steps"] > 0
+    assert r["status"] == "ok" and r["water"] > 0 and r["soil"] == 250 and r["steps"] > 0
     assert r["particle_steps_per_s"] == pytest.approx(r["particles"] * r["steps"] / r["wall_s"])
     assert abs(r["k_rel_error"]) < 0.2          # 0.2 s: not yet quasi-steady, but near
     res = dict(window_s=0.01, T_full=0.6, timing=[dict(fluid=400, spacing=0.03, particles=480, threads=1, steps=10,

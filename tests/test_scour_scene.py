@@ -51,6 +51,16 @@ def test_probes_start_hydrostatic_under_the_landside_level(sims):
         assert vals[name]["porosity"] == pytest.approx(0.5, abs=0.01)
 
 
+def test_gauges_start_at_the_two_levels(sims):
+    """The level gauges sea and land read the filled seaside and landside levels (land 0.175 m,
+    sea 0.175 m + h, each filled to the lattice row below it, a multiple of dx) within 0.1 dx."""
+    dx = 0.01
+    for c, h in (("A", 0.0), ("B1", 0.05), ("B2", 0.075)):
+        lv = sims[c].gauge_levels()
+        assert lv["land"] == pytest.approx(np.floor(0.175 / dx + 1e-9) * dx, abs=0.1 * dx), c
+        assert lv["sea"] == pytest.approx(np.floor((0.175 + h) / dx + 1e-9) * dx, abs=0.1 * dx), c
+
+
 def test_case_runs_stably_and_starts_at_rest():
     """Case B1 stepped for 0.03 s (before the overflow starts): no instability and the soil
     stays put (largest soil displacement below 0.1 dx)."""

@@ -107,7 +107,7 @@ def seepage_run(dx: float, threads: int, t_end: float = SEEPAGE_T_END, config: P
     from . import seepage
     config = config or _find(None, "config/validation/seepage_darcy.yaml")
     sim = Simulation(config, overrides=[f"particles.spacing={dx!r}"], threads=threads)
-    k, h = sim.params["seepage_k"], sim.params["h"]
+    k = sim.params["seepage_k"]
     counts = {name: int(np.sum(sim.type == t)) for name, t in (("water", 0), ("soil", 3), ("walls", 1), ("screens", 4))}
     ks, status = [], "ok"
     for t in np.linspace(t_end / 10, t_end, 10):
@@ -117,9 +117,7 @@ def seepage_run(dx: float, threads: int, t_end: float = SEEPAGE_T_END, config: P
             status = f"unstable: {e}"
             break
         if t >= 0.5 * t_end - 1e-9:
-            q = -seepage.darcy_flux(sim.y, sim.vy, sim.type, 0.22, h, (0.11, 0.16), sim.x)
-            i = seepage.gradient_between(sim.x, sim.y, sim.p, sim.type, (0.135, 0.27), (0.135, 0.17), h)
-            ks.append(q / i)
+            ks.append(seepage.permeameter(sim)["k"])
     wall = sim.wall_time
     return dict(spacing=dx, threads=set_threads(None), particles=sim.n, **counts, steps=sim.steps,
                 sim_time=sim.time, wall_s=wall, particle_steps_per_s=sim.n * sim.steps / wall if wall else None,

@@ -227,7 +227,8 @@ def scour_scene(case: dict) -> dict:
     of the caisson's landside face, its outlet fall_height above the shoulder, horizontal at the
     critical velocity of q over a crest, v_c = (g q)^(1/3); it starts after seepage_time.
     The caisson and a sheet pile are rigid wall blocks; the mound (and the widen-and-raise layer)
-    saturated soil blocks with geostatic effective stress; probes CH1-CH4 as Breakwater.probes."""
+    saturated soil blocks with geostatic effective stress; probes CH1-CH4 as Breakwater.probes;
+    level gauges `sea` and `land` in the reservoir and the basin record the two levels."""
     spec = {**SCOUR_DEFAULTS, **{k: v for k, v in case.items() if k not in ("breakwater", "name")}}
     unknown = sorted(set(spec) - set(SCOUR_DEFAULTS))
     if unknown:
@@ -302,6 +303,11 @@ def scour_scene(case: dict) -> dict:
              start=float(spec["seepage_time"])),
     ]
     probes = [dict(name=k, at=list(v)) for k, v in bw.probes().items()]
+    # level gauges of the two held levels (their difference is the head difference h), in the
+    # middle of the seaside reservoir and of the landside basin beyond the weirs' reach
+    g_lo, g_hi = land - 0.05, top - dx
+    gauges = [dict(name="sea", x=_lattice(0.5 * bw.x_toe, dx) + 0.5 * dx, y=[g_lo, g_hi]),
+              dict(name="land", x=_lattice(0.5 * (bw.x_toe_land + x_end - 6 * dx), dx) + 0.5 * dx, y=[g_lo, g_hi])]
     name = case.get("name", "scour")
     metadata = dict(scour=dict(
         case=name, head=float(spec["head"]), spacing=dx, countermeasure=bw.countermeasure,
@@ -324,6 +330,7 @@ def scour_scene(case: dict) -> dict:
         emitters=emitters,
         outflows=outflows,
         probes=probes,
+        gauges=gauges,
         walls=dict(left=dict(type="free_slip"), right=dict(type="free_slip"), bottom=dict(type="no_slip"),
                    top=dict(type="open")),
         time=dict(end=float(spec["seepage_time"]) + float(spec["overflow_time"])),

@@ -123,6 +123,8 @@ def scour_dataset(h5, bed_neighbours=3):
     * ``SD``, ``SW`` (time): scour depth and width (scour_depth, scour_width);
     * ``p`` (time, probe): the probes' water pressure; ``i_x`` (CH1 -> CH2) and ``i_y``
       (CH2 -> CH3) hydraulic gradients (time);
+    * ``level`` (time, gauge) and ``level_difference`` (time): the levels of the seaside
+      reservoir and the landside basin (gauges sea, land) and their difference;
     * scalars ``SD_max``, ``SW_max`` (maxima over the overtopping, time >= 0) and ``i_y_max``,
       ``i_x_max`` (maxima over the overtopping of the gradients' running mean over
       GRADIENT_WINDOW, which filters the SPH pressure noise of single frames);
@@ -196,6 +198,18 @@ def scour_dataset(h5, bed_neighbours=3):
                     probe=("probe", [str(v) for v in pr.probe.values]),
                     probe_x=var(("probe",), [pos[k][0] for k in pr.probe.values], "m", "probe x"),
                     probe_y=var(("probe",), [pos[k][1] for k in pr.probe.values], "m", "probe y")))
+    if "gauges" in run.config:  # the held levels and the head difference they give
+        gs = run.gauges()
+        lv = np.full((len(t), gs.sizes["gauge"]), np.nan)
+        m = min(len(t), gs.sizes["time"])
+        lv[:m] = gs["level"].values[:m]
+        names = [str(v) for v in gs.gauge.values]
+        ds["level"] = xr.Variable(("time", "gauge"), lv, attrs=dict(units="m", long_name="water level at the gauge"))
+        ds = ds.assign_coords(gauge=("gauge", names))
+        ds["gauge"].attrs.update(long_name="level gauge name")
+        if {"sea", "land"} <= set(names):
+            ds["level_difference"] = var(("time",), lv[:, names.index("sea")] - lv[:, names.index("land")], "m",
+                                         "measured head difference, seaside level - landside level")
     ds["probe"].attrs.update(long_name="probe name")
     ds.attrs.update(case=str(meta["case"]), head=float(meta["head"]), countermeasure=str(meta["countermeasure"]),
                     spacing=dx, shoulder_level=z0, x_caisson=xc, x_edge=xe,

@@ -111,3 +111,22 @@ def head_difference(gauges, upstream: str, downstream: str):
     d = d.drop_vars([c for c in ("gauge", "x", "y_lo", "y_hi") if c in d.coords])
     d.attrs = dict(units="m", long_name=f"head difference {upstream} - {downstream}")
     return d.rename("head_difference")
+
+
+def permeameter(sim, soil_block: str = "soil", probes=("upper", "lower"), gauges=("up", "down")) -> dict:
+    """State of a permeameter run now (config/validation/seepage_darcy.yaml): the downward Darcy
+    flux q at the middle section of the soil block (the mean water velocity relative to the
+    skeleton, n (v_w - v_s), in a band of +-h over the block's width), the hydraulic gradient i
+    between the two probes (SPH-interpolated pore pressure, i = (h_1 - h_2) / distance, h =
+    p / gamma_w + y), the measured permeability k = q / i [m s-1] and the head difference dh
+    between the two gauges [m] (NaN without them)."""
+    cfg = sim.config
+    block = next(b for b in cfg["blocks"] if b["name"] == soil_block)
+    at = {p["name"]: p["at"] for p in cfg.get("probes", [])}
+    h = sim.params["h"]
+    y_mid = 0.5 * (block["lo"][1] + block["hi"][1])
+    q = -darcy_flux(sim.y, sim.vy, sim.type, y_mid, h, (block["lo"][0], block["hi"][0]), sim.x)
+    i = gradient_between(sim.x, sim.y, sim.p, sim.type, at[probes[0]], at[probes[1]], h)
+    lv = sim.gauge_levels()
+    dh = lv[gauges[0]] - lv[gauges[1]] if all(g in lv for g in gauges) else math.nan
+    return dict(q=q, i=i, k=q / i, dh=dh)

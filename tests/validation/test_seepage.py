@@ -3,9 +3,10 @@ coupling issue: Darcy permeability and falling head, effective stress under stil
 Terzaghi's critical gradient.  Soil: rho_sat = 2008 kg/m3, n = 0.4, c = 0, phi = 30 deg,
 dx = 0.01 m, h = 0.012 m (the issue's table), so gamma' = (rho_sat - rho_w) g = 9889 N/m3 and
 i_c = gamma'/gamma_w = 1.008.  The configs are in config/validation/seepage_*.yaml.  Coarse but
-faithful: short columns (0.1-0.2 m, 10-20 particles) and 1-1.5 s of simulated time, which the
-quasi-steady checks need (pore-pressure diffusion over the column takes L^2 gamma_w S / k ~ 0.3 s
-at k = 0.1 cm/s with the numerical water's storage S ~ 4e-6 Pa-1).
+faithful: the permeameter is the issue's 0.5 m column run for 6 s; the other columns are short
+(0.1-0.2 m, 10-20 particles) and run 1-1.5 s, which their quasi-steady checks need (pore-pressure
+diffusion over a column takes L^2 gamma_w S / k, ~0.3 s for 0.2 m at k = 0.1 cm/s with the
+numerical water's storage S ~ 4e-6 Pa-1, ~2 s for 0.5 m).
 """
 import math
 
@@ -23,41 +24,39 @@ I_C = (RHO_SAT - RHO_W) / RHO_W
 DX, H = 0.01, 0.012
 
 # ---------------------------------------------------------------------------------------------
-# Darcy: falling-head permeameter (config/validation/seepage_darcy.yaml)
-# right arm x in (0.11, 0.16): soil 0.12 < y < 0.32 on a screen; left arm x in (0, 0.05)
-L_SOIL, Y_MID, X_RIGHT, X_LEFT = 0.2, 0.22, (0.11, 0.16), (0.0, 0.05)
-DARCY_T_END, DARCY_EVERY = 1.5, 0.1
+# Darcy: falling-head permeameter (config/validation/seepage_darcy.yaml, the issue's table):
+# soil column L = 0.5 m in the right arm (0.11 < x < 0.16, 0.12 < y < 0.62) on a screen, initial
+# head difference 0.5 m between the gauges `up` and `down`; seepage.permeameter measures it.
+L_SOIL = 0.5
+DARCY_T_END, DARCY_EVERY, DARCY_FROM = 6.0, 0.1, 1.0
 
 
 @pytest.fixture(scope="module", params=[0.1, 0.5, 1.0], ids=lambda k: f"k={k}cm/s")
 def darcy(request):
     """One falling-head run per permeability: time series of the Darcy flux and the hydraulic
-    gradient at the middle section and of the head difference between the two arms."""
+    gradient at the middle section and of the head difference between the two gauges."""
     k_cm_s = request.param
     sim = scoursph.Simulation(CONFIG / "validation" / "seepage_darcy.yaml",
                               overrides=[f"materials.soil.permeability.value={k_cm_s}"])
     rows = []
     for t in np.arange(DARCY_EVERY, DARCY_T_END + 1e-9, DARCY_EVERY):
         sim.advance_to(t)
-        q = -seepage.darcy_flux(sim.y, sim.vy, sim.type, Y_MID, H, X_RIGHT, sim.x)   # downward
-        i = seepage.gradient_between(sim.x, sim.y, sim.p, sim.type, (0.135, Y_MID + 0.05), (0.135, Y_MID - 0.05), H)
-        lvl_r = seepage.water_level(sim.x, sim.y, sim.type, sim.mass, sim.rho, X_RIGHT, 0.40, DX)
-        lvl_l = seepage.water_level(sim.x, sim.y, sim.type, sim.mass, sim.rho, X_LEFT, 0.15, DX)
-        rows.append((sim.time, q, i, lvl_r - lvl_l))
+        r = seepage.permeameter(sim)
+        rows.append((sim.time, r["q"], r["i"], r["dh"]))
     return k_cm_s * 0.01, np.array(rows)
 
 
 def test_darcy_recovers_the_permeability(darcy):
     """Reference: Darcy's law q = k i, the input k (0.1, 0.5, 1 cm/s).  Measured at the middle
-    section of the 0.2 m column: q = n v_pore, the mean water velocity relative to the skeleton in a
+    section of the 0.5 m column: q = n v_pore, the mean water velocity relative to the skeleton in a
     band of +-h (the water particles carry the Darcy flux, core/coupling_seepage.c), and
-    i = (h_1 - h_2)/0.1 m from the SPH-interpolated pore pressure at probes 5 cm above and below
-    (h = p / gamma_w + y); k = q / i averaged over 0.5-1.5 s, after the pore pressure has become
-    quasi-steady.  Tolerance 5 %, the issue's: the discrete drag is normalised so that the steady
-    balance is Darcy's law exactly, and the probe gradient agrees with the SPH pressure force on
-    the water to ~1 % (the lattice error of the kernel gradient)."""
+    i = (h_1 - h_2)/0.2 m from the SPH-interpolated pore pressure at probes 0.1 m above and below
+    (h = p / gamma_w + y); k = q / i averaged over 1-6 s.  Tolerance 5 %, the issue's: the
+    discrete drag is normalised so that the steady balance is Darcy's law exactly, and the probe
+    gradient agrees with the SPH pressure force on the water to ~1 % (the lattice error of the
+    kernel gradient); measured within 2 %."""
     k, r = darcy
-    late = r[:, 0] >= 0.5 - 1e-9
+    late = r[:, 0] >= DARCY_FROM - 1e-9
     k_meas = np.mean(r[late, 1] / r[late, 2])
     assert k_meas == pytest.approx(k, rel=0.05), (k_meas / k, r[late, 1] / r[late, 2] / k)
 
@@ -65,13 +64,15 @@ def test_darcy_recovers_the_permeability(darcy):
 def test_falling_head_decays_as_predicted(darcy):
     """Reference: the falling-head solution of this U-tube.  Sample area A = 0.05 m (width, 2D),
     both arms (standpipe areas a1 = a2 = A) free: d(dh)/dt = -q A (1/a1 + 1/a2) = -2 q with
-    q = k dh / L, so dh(t) = dh0 exp(-2 k t / L), L = 0.2 m.  Measured: dh from the water volume
-    above a reference line in each arm, its decay rate from a least-squares fit of ln dh over
-    0.3-1.5 s.  Tolerance 10 %, the issue's.  The solution counts only the head lost in the soil;
-    about 5 % of dh is lost elsewhere (1 - i L / dh, measured: the smoothed ends of the column, the
-    screen and the free water), so the decay is about 5 % slower than 2 k / L."""
+    q = k dh / L, so dh(t) = dh0 exp(-2 k t / L), L = 0.5 m.  Measured: dh from the two level
+    gauges (core/gauges.c, recorded every frame), its decay rate from a least-squares fit of
+    ln dh over 1-6 s (at k = 0.1 cm/s dh falls only 1.5 % in that time, so the fit window must
+    span the U-tube's slow level oscillation, a +-15 % swing of the rate over 1 s windows).
+    Tolerance 10 %, the issue's.  The solution counts only the head lost in the soil; about 5 %
+    of dh is lost elsewhere (1 - i L / dh, measured: the smoothed ends of the column, the screen
+    and the free water), so the decay is a few % slower than 2 k / L."""
     k, r = darcy
-    win = r[:, 0] >= 0.3 - 1e-9
+    win = r[:, 0] >= DARCY_FROM - 1e-9
     rate = -np.polyfit(r[win, 0], np.log(r[win, 3]), 1)[0]
     assert rate == pytest.approx(2.0 * k / L_SOIL, rel=0.10), rate / (2.0 * k / L_SOIL)
 

@@ -3,6 +3,7 @@ a case that goes unstable (reported as failed in the summary, the others finish)
 import csv
 
 import numpy as np
+import pytest
 import xarray as xr
 
 from scoursph.study import Study
@@ -81,6 +82,10 @@ def test_scour_smoke_study_end_to_end(need_snakemake, tmp_path):
         assert ds.attrs["countermeasure"] == "none" and ds.attrs["head"] == 0.05
         assert ds["z_s"].dims == ("time", "x") and ds["p"].dims == ("time", "probe")
         assert list(ds["probe"].values) == ["CH1", "CH2", "CH3", "CH4"]
+        assert list(ds["gauge"].values) == ["sea", "land"] and ds["level"].attrs["units"] == "m"
+        # the measured head difference of the held levels, 0.05 m on the 0.02 m lattice (0.06 filled)
+        assert ds["level_difference"].dims == ("time",)
+        assert np.nanmedian(ds["level_difference"].values) == pytest.approx(0.05, abs=0.02)
     with xr.open_dataset(res / "study.nc", engine="h5netcdf") as ds:
         assert list(ds["case"].values) == ["A", "B1"]
         for v in ("SD", "SW", "i_x", "i_y", "SD_max", "SW_max", "i_y_max", "z_s", "p", "run_time", "particles"):
