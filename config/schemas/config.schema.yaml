@@ -196,6 +196,16 @@ properties:
           dam_break: {$ref: "#/$defs/spacings", default: [0.04, 0.02, 0.01], description: "dam-break spacings [m]"}
           couette: {$ref: "#/$defs/spacings", default: [0.0001, 0.00005, 0.000025], description: "Couette spacings [m] (gap 1 mm)"}
           cavity: {$ref: "#/$defs/spacings", default: [0.05, 0.03333333333, 0.025], description: "cavity spacings [m] (unit square)"}
+          bearing:
+            $ref: "#/$defs/spacings"
+            default: [0.01, 0.005, 0.0025]
+            items: {maximum: 0.01}
+            description: >
+              bearing-capacity spacings [m] (config/validation/bearing_capacity_cohesive.yaml,
+              footing B = 0.07 m), each in (0, 0.01] and putting the footing's edges on lattice
+              lines: the half domain where B/2 = 0.035 m is a whole number of spacings (0.005,
+              0.0025), else the full one (0.01, 0.01/3); the scene check refuses any other
+              spacing (e.g. 0.007: "bodies[0].lo ... is not on a lattice line") when the case runs
       stability:
         type: object
         additionalProperties: false

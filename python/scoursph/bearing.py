@@ -7,6 +7,12 @@ time against its settlement s.  The ultimate pressure is the mean of q over the 
 settlement in [0.1 B, 0.2 B], the plastic branch of the pressure-settlement curve (the
 footing's whole-body contact force: base and, once it has sunk in, its sides).
 
+The cohesive case against Prandtl (``cohesive_prandtl``; tests/validation/test_bearing_capacity.py
+and the accuracy benchmark, scoursph.bench_accuracy, measure it so): q_u at cohesion c and
+spacing dx over (2 + pi) c and the error |q_u / ((2 + pi) c) - 1|; on the half domain (below)
+where B/2 is a whole number of spacings (half_fits: dx = 0.005, 0.0025 m), on the full domain
+otherwise (dx = 0.01 m, B = 7 dx).
+
 Convergence study (``python -m scoursph.bearing``): the cohesive case (Prandtl 1920,
 q_u = (2 + pi) c) for each cohesion at dx = 0.01 m and 0.005 m, and the frictional case
 (N_gamma = 2 q_u / (gamma B)), printed as a table and written as JSON.  Each row also gives the
@@ -32,7 +38,9 @@ from .simulation import Simulation
 
 REPO = Path(__file__).resolve().parents[2]
 CONFIG = REPO / "config" / "validation"
+COHESIVE = CONFIG / "bearing_capacity_cohesive.yaml"
 WINDOW = (0.1, 0.2)   # settlement range of the ultimate pressure [B]
+PRANDTL_NC = 2.0 + math.pi   # Prandtl (1920): q_u = (2 + pi) c, strip footing on Tresca soil [1]
 
 
 def footing_width(cfg) -> float:
@@ -45,6 +53,14 @@ def footing_width(cfg) -> float:
 def _is_half(cfg) -> bool:
     b = next(b for b in cfg["bodies"] if b["name"] == "footing")
     return b["lo"][0] == cfg["domain"]["lo"][0] and cfg["walls"]["left"]["type"] == "free_slip"
+
+
+def half_fits(cfg: dict) -> bool:
+    """Whether the half domain of ``cfg`` (half_domain: cut at the footing's centre line x = 0)
+    puts the footing on the lattice: its half width a whole number of spacings."""
+    b = next(b for b in cfg["bodies"] if b["name"] == "footing")
+    n = b["hi"][0] / cfg["particles"]["spacing"]
+    return abs(n - round(n)) < 1e-9
 
 
 def half_domain(cfg: dict) -> dict:
@@ -87,6 +103,31 @@ def measure(config: Path, overrides=(), half: bool = False, sample: float = 0.00
                 wall=sim.wall_time, curve=curve, config=cfg)
 
 
+def cohesive_prandtl(cohesion: float | None = None, dx: float | None = None, overrides=(), threads=None,
+                     config: Path = COHESIVE) -> dict:
+    """The cohesive case (config/validation/bearing_capacity_cohesive.yaml) against Prandtl.
+
+    ``cohesion`` c [Pa] and spacing ``dx`` [m] override the config's (None: the config's, 30 kPa
+    and 0.01 m); further ``overrides`` are applied after them.  The run is on the half domain
+    where half_fits, else on the full one.  Returns measure()'s dict (q_u [Pa], width [m], n,
+    steps, wall [s], curve, config) with cohesion [Pa], half (bool), prandtl = (2 + pi) c [Pa],
+    ratio = q_u / prandtl [1], error = |ratio - 1| [1] and depth_corrected [1]: the window mean
+    of q - (2 + pi) c 0.4 s / B (Brinch Hansen's depth factor 1 + 0.4 D/B, D = s) over prandtl.
+    """
+    ovr = ([] if dx is None else [f"particles.spacing={dx!r}"]) + \
+        ([] if cohesion is None else [f"materials.soil.cohesion={cohesion!r}"]) + list(overrides)
+    cfg = load_config(config, ovr)
+    half = half_fits(cfg)
+    res = measure(config, ovr, half=half, threads=threads)
+    c = float(res["config"]["materials"]["soil"]["cohesion"])
+    qp = PRANDTL_NC * c
+    s, q = res["curve"]["s"], res["curve"]["q"]
+    depth = ultimate_pressure(s, q - qp * 0.4 * s / res["width"], res["width"])
+    ratio = res["q_u"] / qp
+    return dict(res, cohesion=c, half=half, prandtl=qp, ratio=ratio, error=abs(ratio - 1.0),
+                depth_corrected=depth / qp)
+
+
 def _row(name, dx, res, ref, ref_name, q_depth):
     """A result row; ``q_depth`` is the pressure the embedment adds at settlement s (array), so
     depth_corrected is the window mean of (q - q_depth) / ref."""
@@ -106,11 +147,10 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     rows = []
     for dx in a.dx:
-        half = abs(0.035 / dx - round(0.035 / dx)) < 1e-9
+        half = half_fits(load_config(COHESIVE, [f"particles.spacing={dx!r}"]))
         for c in a.cohesion:
-            res = measure(CONFIG / "bearing_capacity_cohesive.yaml",
-                          [f"particles.spacing={dx}", f"materials.soil.cohesion={c}"], half, threads=a.threads)
-            qp = (2 + math.pi) * c   # Hansen's depth factor 1 + 0.4 D/B, D = s
+            res = cohesive_prandtl(c, dx, threads=a.threads)
+            qp = res["prandtl"]   # Hansen's depth factor 1 + 0.4 D/B, D = s
             rows.append(_row(f"cohesive c={c / 1e3:g} kPa", dx, res, qp, "(2+pi) c",
                              lambda s, qp=qp, b=res["width"]: qp * 0.4 * s / b))
             print(json.dumps(rows[-1]), flush=True)

@@ -11,10 +11,25 @@ Cases and error norms (the measurement of the matching test in tests/validation)
   of Morris, Fox & Zhu (1997) Eq. (21) (analysis.couette_startup);
 * lid-driven cavity, Re = 100 (config/validation/cavity.yaml): largest deviation of the
   centreline velocities from Ghia, Ghia & Shin (1982), Shepard-interpolated at their stations
-  and averaged over t = 10..15 s, relative to the lid speed.
+  and averaged over t = 10..15 s, relative to the lid speed;
+* bearing capacity of a rough rigid strip footing pushed into cohesive Drucker-Prager soil
+  (config/validation/bearing_capacity_cohesive.yaml, c = 30 kPa): |q_u / ((2 + pi) c) - 1|
+  against Prandtl (1920), q_u the mean footing pressure over settlement 0.1-0.2 B
+  (scoursph.bearing.cohesive_prandtl; half domain where B/2 is a whole number of spacings).
+  Each run also records q_u, ratio = q_u / ((2 + pi) c) and depth_corrected (the same window
+  with Brinch Hansen's depth factor 1 + 0.4 s/B taken out) in the JSON.  This error does not
+  shrink with dx: ratio = 1.037, 1.076, 1.090 at dx = 0.01, 0.005, 0.0025 m (increments 0.039,
+  0.014), depth_corrected 0.977, 1.016, 1.030.  The SPH q_u rises towards a value some 10 %
+  above Prandtl's, most of the gap the embedment of the footing by 0.1-0.2 B in the window,
+  which Prandtl's surface footing lacks (test_bearing_capacity.py, its xfail test); the observed
+  order (-0.64) is negative, not an order of convergence to Prandtl.
 
 Wall time is the stepping time of each run on 2 threads (Simulation.wall_time).  The observed
 order p is the least-squares slope of log(error) against log(dx).
+
+Adding a case: one function ``name(dx) -> dict`` (keys spacing, particles, steps, wall_s, error,
+status, more allowed) decorated with ``@case("name", "error norm")``, and its spacings under
+bench.accuracy in config/schemas/config.schema.yaml (a default grid; a study config may set it).
 """
 from __future__ import annotations
 
@@ -25,6 +40,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from . import bearing as _bearing
 from .analysis import couette_startup, load_front_reference, load_reference_csv, shepard_cubic
 from .bench import _find, _load_average, _machine, full_run
 from .errors import SimulationUnstable
@@ -36,7 +52,19 @@ COUETTE_TIMES = (0.0225, 0.045, 0.1125, 0.225, 0.6)  # [s], as tests/validation/
 CAVITY_TIMES = np.linspace(10.0, 15.0, 11)          # [s], as tests/validation/test_cavity.py
 REFERENCE = "../shared/reference"
 
+CASES: dict[str, tuple[Callable[[float], dict], str]] = {}   # name -> (run at dx [m], error norm)
 
+
+def case(name: str, norm: str):
+    """Register the decorated ``fn(dx) -> dict`` as the benchmark case ``name`` (the key of its
+    grid under bench.accuracy) with the description ``norm`` of its error."""
+    def register(fn):
+        CASES[name] = (fn, norm)
+        return fn
+    return register
+
+
+@case("dam_break", "max relative front error vs Martin & Moyce (1952), 0.4 <= T <= 2.5")
 def dam_break(dx: float) -> dict:
     ref = load_front_reference(_find(None, f"{REFERENCE}/martin_moyce_1952_front.csv"))
     r = full_run(_find(None, "config/dam_break.yaml"), dx, 2.5, ref)
@@ -57,6 +85,7 @@ def _run(config: str, dx: float, sample: Callable[[Simulation, float], float], t
                 samples=errs)
 
 
+@case("couette", "max over 5 times of RMS(u - u_exact) / V0 (Morris et al. 1997)")
 def couette(dx: float) -> dict:
     v0, gap, nu = 2.5e-5, 1e-3, 1e-6  # config/validation/couette.yaml
 
@@ -68,6 +97,7 @@ def couette(dx: float) -> dict:
     return r
 
 
+@case("cavity", "max |centreline velocity - Ghia et al. (1982)| / U, t = 10..15 s mean")
 def cavity(dx: float) -> dict:
     gu = load_reference_csv(_find(None, f"{REFERENCE}/ghia_1982_re100_u.csv"))
     gv = load_reference_csv(_find(None, f"{REFERENCE}/ghia_1982_re100_v.csv"))
@@ -91,11 +121,16 @@ def cavity(dx: float) -> dict:
     return r
 
 
-CASES = {
-    "dam_break": (dam_break, "max relative front error vs Martin & Moyce (1952), 0.4 <= T <= 2.5"),
-    "couette": (couette, "max over 5 times of RMS(u - u_exact) / V0 (Morris et al. 1997)"),
-    "cavity": (cavity, "max |centreline velocity - Ghia et al. (1982)| / U, t = 10..15 s mean"),
-}
+@case("bearing", "|q_u / ((2 + pi) c) - 1| vs Prandtl (1920), q_u = mean footing pressure at settlement 0.1-0.2 B")
+def bearing(dx: float) -> dict:
+    try:
+        r = _bearing.cohesive_prandtl(dx=dx, threads=THREADS)
+    except SimulationUnstable as e:
+        return dict(spacing=dx, particles=None, steps=None, wall_s=math.nan, error=math.nan,
+                    status=f"unstable: {e}")
+    return dict(spacing=dx, particles=r["n"], steps=r["steps"], wall_s=r["wall"], error=r["error"],
+                status="ok", half_domain=r["half"], cohesion=r["cohesion"], q_u=r["q_u"],
+                ratio=r["ratio"], depth_corrected=r["depth_corrected"])
 
 
 def run_accuracy(spacings: dict, log: Callable[[str], None] = lambda m: None) -> dict:

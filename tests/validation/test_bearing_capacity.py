@@ -16,18 +16,17 @@ import math
 
 import pytest
 
-from scoursph.bearing import CONFIG, measure, ultimate_pressure
+from scoursph.bearing import CONFIG, cohesive_prandtl, measure, ultimate_pressure
 
 B = 0.07
 
 
 @functools.lru_cache(maxsize=None)
-def cohesive(c: float, dx: float = 0.01) -> float:
-    """q_u [Pa] of the cohesive case at cohesion c; at dx = 0.005 m on the half domain (B/2 on
-    the lattice), at dx = 0.01 m on the full one."""
-    res = measure(CONFIG / "bearing_capacity_cohesive.yaml",
-                  [f"particles.spacing={dx}", f"materials.soil.cohesion={c}"], half=dx < 0.01)
-    return res["q_u"]
+def cohesive(c: float, dx: float = 0.01) -> dict:
+    """The cohesive case at cohesion c against Prandtl (scoursph.bearing.cohesive_prandtl: q_u,
+    ratio = q_u / ((2 + pi) c), error = |ratio - 1|); at dx = 0.005 m on the half domain (B/2
+    on the lattice), at dx = 0.01 m on the full one."""
+    return cohesive_prandtl(c, dx)
 
 
 @pytest.mark.slow
@@ -51,8 +50,9 @@ def test_cohesive_bearing_capacity_matches_prandtl(c):
     layer the same runs give 1.061, 1.027, 0.980 (at dx = 0.005 m the two sizes agree within
     0.1 %: the mechanism itself is not bounded by the layer).
     """
-    ratio = cohesive(c) / ((2 + math.pi) * c)
-    assert ratio == pytest.approx(1.0, abs=0.10)
+    res = cohesive(c)
+    assert not res["half"] and res["prandtl"] == pytest.approx((2 + math.pi) * c, rel=1e-15)
+    assert res["ratio"] == pytest.approx(1.0, abs=0.10)
 
 
 @pytest.mark.slow
@@ -72,9 +72,8 @@ def test_cohesive_bearing_capacity_closer_at_half_spacing():
     (python -m scoursph.bearing).
     """
     c = 30e3
-    qu = (2 + math.pi) * c
-    coarse, fine = abs(cohesive(c) / qu - 1), abs(cohesive(c, 0.005) / qu - 1)
-    assert fine < coarse
+    coarse, fine = cohesive(c), cohesive(c, 0.005)
+    assert fine["error"] < coarse["error"]
 
 
 def n_q(phi):
