@@ -50,6 +50,7 @@ def test_accuracy_cases_match_the_schema_grids():
     grids = schema["properties"]["bench"]["properties"]["accuracy"]["properties"]
     assert set(grids) == set(bench_accuracy.CASES)
     assert bench_accuracy.CASES["bearing"][0] is bench_accuracy.bearing
+    assert bench_accuracy.CASES["darcy"][0] is bench_accuracy.darcy
     dxs = grids["bearing"]["default"]
     assert len(dxs) >= 3
     for dx in dxs:   # every default spacing builds the scene (footing on the lattice)

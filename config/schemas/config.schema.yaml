@@ -196,6 +196,12 @@ properties:
           dam_break: {$ref: "#/$defs/spacings", default: [0.04, 0.02, 0.01], description: "dam-break spacings [m]"}
           couette: {$ref: "#/$defs/spacings", default: [0.0001, 0.00005, 0.000025], description: "Couette spacings [m] (gap 1 mm)"}
           cavity: {$ref: "#/$defs/spacings", default: [0.05, 0.03333333333, 0.025], description: "cavity spacings [m] (unit square)"}
+          darcy:
+            $ref: "#/$defs/spacings"
+            default: [0.02, 0.01, 0.005]
+            description: >
+              Darcy permeameter spacings [m] (config/validation/seepage_darcy.yaml, arms 0.05 m
+              wide: 0.02 m leaves 2-3 particles across, the coarsest that runs)
           bearing:
             $ref: "#/$defs/spacings"
             default: [0.01, 0.005, 0.0025]

@@ -24,6 +24,12 @@ Cases and error norms (the measurement of the matching test in tests/validation)
   which Prandtl's surface footing lacks (test_bearing_capacity.py, its xfail test); the observed
   order (-0.64) is negative, not an order of convergence to Prandtl.
 
+* Darcy permeameter (config/validation/seepage_darcy.yaml, L = 0.5 m, k = 1 cm/s, water and soil
+  coupled): |k/k_input - 1| with k = q / i at mid-column (seepage.permeameter, as
+  tests/validation/test_seepage.py) averaged over 1-3 s.  The discrete steady balance is Darcy's
+  law exactly, so this error is the lattice error of the probe gradient and the flux band, not
+  a discretisation error that must fall as dx^p.
+
 Wall time is the stepping time of each run on 2 threads (Simulation.wall_time).  The observed
 order p is the least-squares slope of log(error) against log(dx).
 
@@ -51,6 +57,7 @@ THREADS = 2
 COUETTE_TIMES = (0.0225, 0.045, 0.1125, 0.225, 0.6)  # [s], as tests/validation/test_couette_poiseuille.py
 CAVITY_TIMES = np.linspace(10.0, 15.0, 11)          # [s], as tests/validation/test_cavity.py
 REFERENCE = "../shared/reference"
+DARCY_T_END = 3.0                                   # [s] simulated; k is averaged over 1-3 s
 
 CASES: dict[str, tuple[Callable[[float], dict], str]] = {}   # name -> (run at dx [m], error norm)
 
@@ -131,6 +138,24 @@ def bearing(dx: float) -> dict:
     return dict(spacing=dx, particles=r["n"], steps=r["steps"], wall_s=r["wall"], error=r["error"],
                 status="ok", half_domain=r["half"], cohesion=r["cohesion"], q_u=r["q_u"],
                 ratio=r["ratio"], depth_corrected=r["depth_corrected"])
+
+
+@case("darcy", "|k / k_input - 1|, k = q / i at mid-column of the falling-head permeameter, 1-3 s mean (k = 1 cm/s)")
+def darcy(dx: float) -> dict:
+    from . import seepage
+    sim = Simulation(_find(None, "config/validation/seepage_darcy.yaml"), [f"particles.spacing={dx!r}"],
+                     threads=THREADS)
+    k0, ks, status = sim.params["seepage_k"], [], "ok"
+    try:
+        for t in np.arange(0.1, DARCY_T_END + 1e-9, 0.1):
+            sim.advance_to(t)
+            if t >= 1.0 - 1e-9:
+                ks.append(seepage.permeameter(sim)["k"])
+    except SimulationUnstable as e:
+        status = f"unstable: {e}"
+    k = float(np.mean(ks)) if ks else math.nan
+    return dict(spacing=dx, particles=sim.n, steps=sim.steps, wall_s=sim.wall_time, status=status,
+                error=abs(k / k0 - 1.0) if ks else math.nan, k_input=k0, k_measured=k)
 
 
 def run_accuracy(spacings: dict, log: Callable[[str], None] = lambda m: None) -> dict:
