@@ -17,7 +17,8 @@ measure:
   quantity: dam_break_front
   error_window: [0.4, 1.2]
 bench:
-  speed: {steps: 50, threads: [1, 2], water_spacings: [0.06, 0.04, 0.03], soil_spacings: [0.01, 0.0075, 0.005]}
+  speed: {steps: 50, threads: [1, 2], water_spacings: [0.06, 0.04, 0.03], soil_spacings: [0.01, 0.0075, 0.005],
+         coupled_spacings: [0.02]}
   accuracy: {dam_break: [0.06, 0.04, 0.03], couette: [0.0001, 0.00005, 0.000025], cavity: [0.1, 0.0667, 0.05],
              bearing: [0.01, 0.005, 0.0025], darcy: [0.02, 0.01]}
   stability:

@@ -134,3 +134,14 @@ def test_bench_seepage_row(tmp_path):
                full=[], seepage=[r])
     table = bench.format_table(res)
     assert "coupled Darcy" in table and "cost/water-only" in table
+
+
+def test_bench_speed_times_a_coupled_scene(tmp_path):
+    """bench_speed's coupled row (the permeameter, water and soil): particles x steps / wall."""
+    from scoursph.bench_speed import run_speed, speed_figure, speed_table
+    res = run_speed([], [], (1,), 10, coupled_spacings=[0.02])
+    (r,) = res["runs"]
+    assert r["scene"] == "coupled" and r["status"] == "ok" and r["steps"] == 10
+    assert r["particle_steps_per_s"] == pytest.approx(r["particles"] * r["steps"] / r["wall_s"])
+    assert "| coupled | 0.02 |" in speed_table(res)
+    assert speed_figure(res, tmp_path / "s.png").stat().st_size > 0

@@ -188,6 +188,10 @@ properties:
             $ref: "#/$defs/spacings"
             default: [0.005, 0.0035, 0.0025]
             description: granular-collapse (config/validation/granular_collapse.yaml) spacings [m]
+          coupled_spacings:
+            $ref: "#/$defs/spacings"
+            default: [0.02, 0.01, 0.005]
+            description: coupled water-soil permeameter (config/validation/seepage_darcy.yaml) spacings [m]
       accuracy:
         type: object
         additionalProperties: false

@@ -1,6 +1,7 @@
 """Speed benchmark (workflow target bench_speed): particle-steps/s of a water scene (the dam
-break, config/dam_break.yaml) and a soil scene (the granular collapse,
-config/validation/granular_collapse.yaml) at several sizes on each thread count.
+break, config/dam_break.yaml), a soil scene (the granular collapse,
+config/validation/granular_collapse.yaml) and a coupled water-soil scene (the falling-head
+permeameter, config/validation/seepage_darcy.yaml) at several sizes on each thread count.
 
 Each run builds the scene at one spacing, takes WARMUP steps untimed (first-touch, caches),
 then times ``steps`` steps with output off: particle-steps/s = real particles (moving + wall)
@@ -18,7 +19,8 @@ from .errors import SimulationUnstable
 from .simulation import Simulation, set_threads
 
 WARMUP = 10
-SCENES = {"water": "config/dam_break.yaml", "soil": "config/validation/granular_collapse.yaml"}
+SCENES = {"water": "config/dam_break.yaml", "soil": "config/validation/granular_collapse.yaml",
+          "coupled": "config/validation/seepage_darcy.yaml"}
 
 
 def time_steps(config: Path, spacing: float, threads: int, steps: int) -> dict:
@@ -37,13 +39,14 @@ def time_steps(config: Path, spacing: float, threads: int, steps: int) -> dict:
 
 
 def run_speed(water_spacings: Sequence[float], soil_spacings: Sequence[float], threads: Sequence[int] = (1, 2),
-              steps: int = 300, log: Callable[[str], None] = lambda m: None) -> dict:
+              steps: int = 300, log: Callable[[str], None] = lambda m: None,
+              coupled_spacings: Sequence[float] = ()) -> dict:
     result = dict(benchmark="speed", steps=steps, warmup=WARMUP,
                   date=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
                   machine=dict(_machine(), load_average_start=_load_average()), runs=[])
     before = set_threads(None)
     try:
-        for scene, spacings in (("water", water_spacings), ("soil", soil_spacings)):
+        for scene, spacings in (("water", water_spacings), ("soil", soil_spacings), ("coupled", coupled_spacings)):
             config = _find(None, SCENES[scene])
             for dx in spacings:
                 for nt in threads:
@@ -77,7 +80,7 @@ def speed_figure(result: dict, png: str | Path) -> Path:
         rs = sorted((r for r in result["runs"] if r["scene"] == scene and r["threads"] == nt
                      and r.get("particle_steps_per_s")), key=lambda r: r["particles"])
         ax.plot([r["particles"] for r in rs], [1e9 / r["particle_steps_per_s"] for r in rs],
-                "o-" if scene == "water" else "s--", label=f"{scene}, {nt} thread(s)")
+                {"water": "o-", "soil": "s--"}.get(scene, "^:"), label=f"{scene}, {nt} thread(s)")
     ax.set_xscale("log")
     ax.set_xlabel("particles [1]")
     ax.set_ylabel("cost per particle-step [ns]")
