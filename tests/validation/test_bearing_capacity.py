@@ -56,14 +56,15 @@ def test_cohesive_bearing_capacity_matches_prandtl(c):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="q_u at 0.1-0.2 B converges to ~1.075 (2 + pi) c, the embedded "
+@pytest.mark.xfail(strict=True, reason="q_u at 0.1-0.2 B approaches ~1.08-1.09 (2 + pi) c, the embedded "
                                        "footing, not to Prandtl's surface footing")
 def test_cohesive_bearing_capacity_closer_at_half_spacing():
     """The soil issue asks q_u closer to Prandtl at dx = 0.005 m than at 0.01 m.  It is not
     (expected failure, strict; c = 30 kPa, half domain with the symmetric wall at the footing's
-    centre line, ~40 s): q_u/((2 + pi) c) = 1.039 at dx = 0.01 m, 1.077 at 0.005 m, and 1.075 at
-    dx = 0.0025 m (measured once, on a 0.15 m x 0.10 m half layer, which gives 1.075 at
-    dx = 0.005 m too; 200 s): the SPH result has converged, to a value 7.5 % above Prandtl.  At dx = 0.0025 m the plastic branch is
+    centre line, ~40 s): q_u/((2 + pi) c) = 1.037 at dx = 0.01 m, 1.076 at 0.005 m and 1.090 at
+    dx = 0.0025 m on this layer (bench_accuracy, 2026-12-15; a smaller 0.15 m x 0.10 m half layer
+    gave 1.075 at both finer spacings): the SPH result approaches a value 8-10 % above Prandtl,
+    with Brinch Hansen's depth factor taken out 0.977, 1.016, 1.030.  At dx = 0.0025 m the plastic branch is
     q/((2 + pi) c) = 1.018 + 0.38 s/B over 0.1-0.2 B, i.e. Prandtl times Brinch Hansen's depth
     factor 1 + 0.4 D/B within 2 %: the gap is the embedment of the footing at the settlements
     the window averages, which Prandtl's surface-footing solution does not have.  The closer
