@@ -7,7 +7,8 @@
  * particles [0, n), and the integrator's scalar state (ckpt_scalars: time, step, dt, ...).
  * Ghosts, the cell list and the pair records are rebuilt from these at every step, so they
  * are not stored; only the coupling's drag pairs live from one step into the next kick: they are
- * rebuilt on reading from the densities of the last rate evaluation (rho_rates, a field).  A caller string (`meta`, e.g. the config hash) rides along.
+ * rebuilt on reading from the densities of the last rate evaluation (rho_rates, a field).  A
+ * caller string (`meta`, e.g. the config hash) rides along.
  *
  * Format (native byte order and sizes, refused on another machine's): "SPHCKPT1", version,
  * a byte-order mark, n, meta, then named records (key, element size, count, bytes) for the

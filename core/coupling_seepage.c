@@ -472,8 +472,8 @@ int coupling_seepage_pairs(struct sim *s)
     if (!bad) bad = transpose_to_soil(s, c) != 0;
     if (bad) return sim_error(s, SPH_ENOMEM, "coupling_seepage_pairs: out of memory for the pair lists");
     sync_ghosts(s, c);
-    if (s->rho_rates && s->rho_rates != s->rho) /* the densities of these pairs (a checkpoint's rebuild) */
-        memcpy(s->rho_rates, s->rho, (size_t)s->n * sizeof(double));
+    /* the densities of these pairs, from which a checkpoint's reader rebuilds them */
+    memcpy(s->rho_rates, s->rho, (size_t)s->n * sizeof(double));
     return 0;
 }
 

@@ -383,6 +383,19 @@ int *sph_field_i32(struct sim *s, const char *name)
     return (r && r->is_int) ? (int *)*r->ptr : NULL;
 }
 
+/* A copy of n points of `width` coordinates each in place of *dst (probes, gauges). */
+static int replace_points(struct sim *s, const char *fn, int n, int width, const double *src, double **dst,
+                          int *count)
+{
+    double *p = n ? malloc((size_t)n * (size_t)width * sizeof *p) : NULL;
+    if (n && !p) return sim_error(s, SPH_ENOMEM, "%s: out of memory", fn);
+    if (n) memcpy(p, src, (size_t)n * (size_t)width * sizeof *p);
+    free(*dst);
+    *dst = p;
+    *count = n;
+    return 0;
+}
+
 int sph_set_probes(struct sim *s, int n, const double *xy)
 {
     if (s->out) return sim_error(s, SPH_ESTATE, "sph_set_probes: set probes before sph_output_open");
@@ -390,13 +403,7 @@ int sph_set_probes(struct sim *s, int n, const double *xy)
         return sim_error(s, SPH_EINVAL, "sph_set_probes: n = %d probes (0..10000, with positions)", n);
     for (int k = 0; k < 2 * n; k++)
         if (!isfinite(xy[k])) return sim_error(s, SPH_EINVAL, "sph_set_probes: probe %d position is not finite", k / 2);
-    double *p = n ? malloc((size_t)n * 2 * sizeof *p) : NULL;
-    if (n && !p) return sim_error(s, SPH_ENOMEM, "sph_set_probes: out of memory");
-    if (n) memcpy(p, xy, (size_t)n * 2 * sizeof *p);
-    free(s->probe_xy);
-    s->probe_xy = p;
-    s->n_probe = n;
-    return 0;
+    return replace_points(s, "sph_set_probes", n, 2, xy, &s->probe_xy, &s->n_probe);
 }
 
 int sph_probe_values(struct sim *s, int k, double *out5)
@@ -421,13 +428,7 @@ int sph_set_gauges(struct sim *s, int n, const double *xyy)
         if ((g[2] - g[1]) / s->par.dx > 1e6)
             return sim_error(s, SPH_EINVAL, "%s: gauge %d spans %g m, over 1e6 particle spacings", fn, k, g[2] - g[1]);
     }
-    double *p = n ? malloc((size_t)n * 3 * sizeof *p) : NULL;
-    if (n && !p) return sim_error(s, SPH_ENOMEM, "%s: out of memory", fn);
-    if (n) memcpy(p, xyy, (size_t)n * 3 * sizeof *p);
-    free(s->gauge_xyy);
-    s->gauge_xyy = p;
-    s->n_gauge = n;
-    return 0;
+    return replace_points(s, fn, n, 3, xyy, &s->gauge_xyy, &s->n_gauge);
 }
 
 int sph_gauge_level(struct sim *s, int k, double *level)
