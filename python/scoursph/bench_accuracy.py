@@ -26,7 +26,8 @@ Cases and error norms (the measurement of the matching test in tests/validation)
 
 * Darcy permeameter (config/validation/seepage_darcy.yaml, L = 0.5 m, k = 1 cm/s, water and soil
   coupled): |k/k_input - 1| with k = q / i at mid-column (seepage.permeameter, as
-  tests/validation/test_seepage.py) averaged over 1-3 s.  The discrete steady balance is Darcy's
+  tests/validation/test_seepage.py) averaged over 1.5-3 s (bench.seepage_run, the coupled rows
+  of `scoursph bench`).  The discrete steady balance is Darcy's
   law exactly, so this error is the lattice error of the probe gradient and the flux band, not
   a discretisation error that must fall as dx^p.
 
@@ -48,7 +49,7 @@ import numpy as np
 
 from . import bearing as _bearing
 from .analysis import couette_startup, load_front_reference, load_reference_csv, shepard_cubic
-from .bench import _find, _load_average, _machine, full_run
+from .bench import _find, _load_average, _machine, full_run, seepage_run
 from .errors import SimulationUnstable
 from .plots import observed_order
 from .simulation import Simulation, set_threads
@@ -57,7 +58,7 @@ THREADS = 2
 COUETTE_TIMES = (0.0225, 0.045, 0.1125, 0.225, 0.6)  # [s], as tests/validation/test_couette_poiseuille.py
 CAVITY_TIMES = np.linspace(10.0, 15.0, 11)          # [s], as tests/validation/test_cavity.py
 REFERENCE = "../shared/reference"
-DARCY_T_END = 3.0                                   # [s] simulated; k is averaged over 1-3 s
+DARCY_T_END = 3.0                                   # [s] simulated; k is averaged over its second half
 
 CASES: dict[str, tuple[Callable[[float], dict], str]] = {}   # name -> (run at dx [m], error norm)
 
@@ -140,22 +141,12 @@ def bearing(dx: float) -> dict:
                 ratio=r["ratio"], depth_corrected=r["depth_corrected"])
 
 
-@case("darcy", "|k / k_input - 1|, k = q / i at mid-column of the falling-head permeameter, 1-3 s mean (k = 1 cm/s)")
+@case("darcy", "|k / k_input - 1|, k = q / i at mid-column of the falling-head permeameter, 1.5-3 s mean (k = 1 cm/s)")
 def darcy(dx: float) -> dict:
-    from . import seepage
-    sim = Simulation(_find(None, "config/validation/seepage_darcy.yaml"), [f"particles.spacing={dx!r}"],
-                     threads=THREADS)
-    k0, ks, status = sim.params["seepage_k"], [], "ok"
-    try:
-        for t in np.arange(0.1, DARCY_T_END + 1e-9, 0.1):
-            sim.advance_to(t)
-            if t >= 1.0 - 1e-9:
-                ks.append(seepage.permeameter(sim)["k"])
-    except SimulationUnstable as e:
-        status = f"unstable: {e}"
-    k = float(np.mean(ks)) if ks else math.nan
-    return dict(spacing=dx, particles=sim.n, steps=sim.steps, wall_s=sim.wall_time, status=status,
-                error=abs(k / k0 - 1.0) if ks else math.nan, k_input=k0, k_measured=k)
+    r = seepage_run(dx, THREADS, t_end=DARCY_T_END)
+    err = abs(r["k_rel_error"]) if r["k_rel_error"] is not None else math.nan
+    return dict(spacing=dx, particles=r["particles"], steps=r["steps"], wall_s=r["wall_s"], status=r["status"],
+                error=err, k_input=r["k_input"], k_measured=r["k_measured"])
 
 
 def run_accuracy(spacings: dict, log: Callable[[str], None] = lambda m: None) -> dict:
