@@ -185,6 +185,7 @@ static int write_params(hid_t file, const struct sph_params *p)
         rc |= write_num_attr(file, "soil_rho", D, &p->soil_rho, 1);
         rc |= write_num_attr(file, "soil_av_alpha", D, &p->soil_av_alpha, 1);
         rc |= write_num_attr(file, "soil_av_beta", D, &p->soil_av_beta, 1);
+        rc |= write_num_attr(file, "soil_av_length", D, &p->soil_av_length, 1);
         rc |= write_num_attr(file, "soil_as_eps", D, &p->soil_as_eps, 1);
         rc |= write_num_attr(file, "soil_as_n", D, &p->soil_as_n, 1);
         rc |= write_num_attr(file, "soil_drive", I, &p->soil_drive, 1);

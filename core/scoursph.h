@@ -87,6 +87,8 @@ struct sph_params {
     double soil_rho;          /* reference soil density [kg m-3] > 0 */
     double soil_av_alpha;     /* Monaghan artificial viscosity of the soil, alpha [1] */
     double soil_av_beta;      /* and beta [1]; sound speed: the P-wave speed c_p */
+    double soil_av_length;    /* its length scale [m]: 0 = the smoothing length h (Monaghan's form);
+                               * > 0 a fixed length, a viscosity alpha c_p l that does not shrink with h */
     double soil_as_eps;       /* artificial stress epsilon [1] (Gray et al. 2001); 0 disables it */
     double soil_as_n;         /* its exponent n [1], 2.55 in Gray et al. 2001 */
     int soil_drive;           /* kinematic driver: 1 sets every soil velocity to (shear_rate y, 0) */

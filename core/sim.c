@@ -289,6 +289,9 @@ static int check_soil_params(struct sim *s, const struct sph_params *p)
     if (!(p->soil_av_alpha >= 0 && p->soil_av_beta >= 0))
         return sim_error(s, SPH_EINVAL, "%s: soil artificial viscosity alpha = %g, beta = %g must be >= 0", fn,
                          p->soil_av_alpha, p->soil_av_beta);
+    if (!(p->soil_av_length >= 0 && isfinite(p->soil_av_length)))
+        return sim_error(s, SPH_EINVAL, "%s: soil_av_length = %g must be >= 0 (0: the smoothing length)", fn,
+                         p->soil_av_length);
     if (!(p->soil_as_eps >= 0 && p->soil_as_eps <= 1))
         return sim_error(s, SPH_EINVAL, "%s: soil_as_eps = %g must lie in [0, 1]", fn, p->soil_as_eps);
     if (p->soil_as_eps > 0 && !(p->soil_as_n > 0))

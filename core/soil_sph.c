@@ -16,6 +16,9 @@
  *               + f_{ij}^n (R^{ab}_i + R^{ab}_j)) \partial_b W_{ij} + g^a
  *   Pi_ij: Monaghan artificial viscosity (REF2 Eq. 4.1) with the soil's alpha, beta and the
  *   P-wave speed c_p = sqrt((K + 4G/3)/rho_s) as sound speed (the fastest elastic wave).
+ *   Its length is h in phi = h v.x / (r^2 + eta^2), or a fixed length l (soil_av_length): the
+ *   alpha term is then a viscosity ~ alpha c_p l that stays the same when dx is refined, a
+ *   regularisation of the rate-independent law with a length of the material's own.
  *   Artificial stress (REF3 Eq. 4.5; REF4 Eqs. 4.7-4.12): f_ij = W(r_ij)/W(dx), and R is
  *   built in the principal frame, R'^{aa} = -eps sigma'^{aa}/rho^2 where sigma'^{aa} > 0, else
  *   0, rotated back by theta with tan 2 theta = 2 s_xy/(s_xx - s_yy).
@@ -49,8 +52,8 @@
 
 struct soil_ctx {
     struct kernel_cubic k;
-    double supp2, h, eta2;
-    double alpha_c, beta_av;  /* artificial viscosity with c = c_p */
+    double supp2, eta2;
+    double l_av, alpha_c, beta_av;  /* artificial viscosity: length l (h or fixed), c = c_p */
     double beta_max, gx, gy;
     double as_eps, as_n, inv_wdx; /* artificial stress; 1 / W(dx) */
     const struct seep_view *view; /* coupled scenes: the records the loop sees (coupling_seepage_view) */
@@ -167,7 +170,7 @@ static void soil_pair(const struct sim *s, const struct soil_ctx *c, const struc
     const double vdotr = -(vjix * dx + vjiy * dy); /* v_ij . x_ij */
     { /* Monaghan AV, REF2 Eq. 4.1, branch-free: zero for receding pairs; one division:
        * Pi = (-alpha c phi + beta phi^2) / rho_bar, phi = h v.x / D, D = r^2 + eta^2 */
-        const double hv = c->h * (vdotr < 0.0 ? vdotr : 0.0), d2 = r2 + c->eta2;
+        const double hv = c->l_av * (vdotr < 0.0 ? vdotr : 0.0), d2 = r2 + c->eta2;
         const double rsum = a->rho + (q->type == SPH_WALL ? a->rho : q->rho); /* 2 rho_bar */
         const double pi = 2.0 * hv * (c->beta_av * hv - c->alpha_c * d2) / (d2 * d2 * rsum);
         txx -= pi;
@@ -250,7 +253,7 @@ int soil_sph_rates(struct sim *s)
     struct soil_ctx c;
     kernel_cubic_init(&c.k, p->h, p->dim);
     c.supp2 = s->support * s->support;
-    c.h = p->h;
+    c.l_av = p->soil_av_length > 0.0 ? p->soil_av_length : p->h;
     c.eta2 = 0.01 * p->h * p->h;
     c.alpha_c = p->soil_av_alpha * s->soil_cp;
     c.beta_av = p->soil_av_beta;

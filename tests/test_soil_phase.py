@@ -78,6 +78,8 @@ BAD = {
     "as_eps_above_1": (lambda c: c["materials"]["soil"].update(artificial_stress=dict(epsilon=2.0)),
                        "materials.soil.artificial_stress.epsilon"),
     "dt_above_elastic_limit": (lambda c: c["time"].update(dt=1e-4), "time.dt"),
+    "av_length_zero": (lambda c: c["materials"]["soil"].update(artificial_viscosity=dict(alpha=0.1, length=0.0)),
+                       "materials.soil.artificial_viscosity.length"),
 }
 
 
@@ -110,6 +112,20 @@ def test_time_step_has_the_elastic_wave_limit():
     assert sim.dt_limit == pytest.approx(0.25 * 0.012 / cp, rel=1e-12)
 
 
+def test_time_step_has_the_viscous_limit_of_a_fixed_av_length():
+    # alpha c_p l / 8 is the 2D viscosity of the AV (Monaghan 2005), 0.125 h^2 / nu its limit;
+    # with l = h it never binds (h / (alpha c_p) > 0.25 h / c_p for alpha < 4)
+    K, G = 15e6 / (3 * (1 - 2 * 0.35)), 15e6 / (2 * 1.35)
+    cp = math.sqrt((K + 4 * G / 3) / 1800)
+    for length, alpha in ((0.012, 0.1), (0.6, 0.5)):
+        cfg = shear_scene()
+        cfg["materials"]["soil"]["artificial_viscosity"] = dict(alpha=alpha, beta=0.0, length=length)
+        sim = scoursph.Simulation(cfg)
+        limit = min(0.25 * 0.012 / cp, 0.012 ** 2 / (alpha * cp * length))
+        assert sim.dt_limit == pytest.approx(limit, rel=1e-12)
+    assert limit < 0.25 * 0.012 / cp
+
+
 def test_c_core_refuses_bad_soil_params():
     ffi, lib = _core.ffi, _core.lib
     sim = ffi.gc(lib.sph_create(), lib.sph_destroy)
@@ -121,6 +137,9 @@ def test_c_core_refuses_bad_soil_params():
     p.soil_nu, p.soil_rho = 0.3, 0.0
     assert lib.sph_configure(sim, p) == lib.SPH_EINVAL
     assert "soil_rho" in ffi.string(lib.sph_errmsg(sim)).decode()
+    p.soil_rho, p.soil_av_length = 1800.0, -1.0
+    assert lib.sph_configure(sim, p) == lib.SPH_EINVAL
+    assert "soil_av_length" in ffi.string(lib.sph_errmsg(sim)).decode()
 
 
 def run_with(threads, cfg, steps):

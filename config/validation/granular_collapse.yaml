@@ -16,7 +16,9 @@ materials:
     friction_angle: 19.8
     cohesion: 0.0
     dilatancy_angle: 0.0
-    artificial_viscosity: {alpha: 0.1, beta: 0.1}
+    # length 3 mm = h at dx = 2.5 mm, held fixed when dx is refined (a viscosity alpha c_p l,
+    # not alpha c_p h): at 2.5 mm the same run, at 5 and 1.25 mm closer to it (test_granular_collapse.py)
+    artificial_viscosity: {alpha: 0.1, beta: 0.1, length: 0.003}
     artificial_stress: {epsilon: 0.3, n: 2.55}
 blocks:
   - {name: column, material: soil, shape: rectangle, lo: [0.0, 0.0], hi: [0.2, 0.1], geostatic: true}

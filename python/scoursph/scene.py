@@ -433,7 +433,8 @@ def soil_params(cfg) -> dict:
     kin = cfg.get("kinematics")
     return dict(soil=1, soil_E=m["young_modulus"], soil_nu=m["poisson_ratio"], soil_phi=m["friction_angle"],
                 soil_c=m["cohesion"], soil_psi=m["dilatancy_angle"], soil_rho=soil_particle_density(cfg),
-                soil_av_alpha=av["alpha"], soil_av_beta=av["beta"], soil_as_eps=ast["epsilon"], soil_as_n=ast["n"],
+                soil_av_alpha=av["alpha"], soil_av_beta=av["beta"],
+                soil_av_length=av.get("length", 0.0), soil_as_eps=ast["epsilon"], soil_as_n=ast["n"],
                 soil_drive=1 if kin else 0, soil_shear_rate=kin["simple_shear_rate"] if kin else 0.0)
 
 

@@ -140,6 +140,13 @@ properties:
             properties:
               alpha: {type: number, minimum: 0, default: 0.1, description: "Monaghan alpha [1]"}
               beta: {type: number, minimum: 0, default: 0.0, description: "Monaghan beta [1]"}
+              length:
+                type: number
+                exclusiveMinimum: 0
+                description: >
+                  length l [m] in place of the smoothing length h in the viscosity's phi = l v.x / (r^2 + eta^2):
+                  a viscosity ~ alpha c_p l that does not shrink when the spacing is refined (a
+                  regularisation with a length of the material's own); absent: h
           artificial_stress:
             description: Monaghan (2000), Gray et al. (2001) artificial stress against the tensile instability
             type: object
