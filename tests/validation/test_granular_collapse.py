@@ -72,6 +72,17 @@ l = h: 1.37, 1.63, 1.94).  The deposit itself agrees between 2.5 and 1.25 mm to 
 (2-3 mm at 1.25 mm) that reaches 0.58 m, against 0.54 m at 2.5 mm.  The dx/2 convergence is
 measured by the benchmark (`python -m scoursph bench --soil`, ~8 times the cost of this run);
 item (5) of the issue (< 5 % between dx and dx/2) is not met (+14.6 %).
+What the tail is: the stretched front loses its stress.  In the last 1-3 cm of the front at
+t = 0.2-0.4 s the continuity density is 0.55-0.9 rho0 and 25-100 % of the particles sit at the
+yield cone's apex (I1 = 0, no stress), and the base row there carries a normal stress of
+0-10 % of rho g h (1.25 mm, t = 0.4 s: 6 Pa against 78 Pa), so it has next to no friction.  The
+plain SPH gradient at a free surface under stretching reads a spurious dilation (the cut
+support weighs the normal derivative less), which drives I1 to the apex.  A uniform layer
+sliding on the base is not affected: 2, 4, 8 particles thick, started at 1 m/s, it stops with
+mu = 0.315, 0.348, 0.316 against 3 alpha_phi = 0.332.  Tried and dropped: the Bonet-Lok
+corrected gradient L M^-1 (front particles pressed into the base then read expansion and leak
+through it, at any det M cut-off from 0.1 to 0.6; at 0.8 it is stable but the runout grows,
+1.57 and 1.76 at 5 and 2.5 mm) and its diagonal form L^ab / M^bb (1.35 and 1.72).
 """
 import numpy as np
 import pytest
