@@ -82,7 +82,12 @@ sliding on the base is not affected: 2, 4, 8 particles thick, started at 1 m/s, 
 mu = 0.315, 0.348, 0.316 against 3 alpha_phi = 0.332.  Tried and dropped: the Bonet-Lok
 corrected gradient L M^-1 (front particles pressed into the base then read expansion and leak
 through it, at any det M cut-off from 0.1 to 0.6; at 0.8 it is stable but the runout grows,
-1.57 and 1.76 at 5 and 2.5 mm) and its diagonal form L^ab / M^bb (1.35 and 1.72).
+1.57 and 1.76 at 5 and 2.5 mm) and its diagonal form L^ab / M^bb (1.35 and 1.72).  With the
+diagonal form the front is just as dilated (0.54-0.65 rho0 at 0.3-0.4 s) and stress-free, so
+the particles there do separate: a cohesionless material cannot hold them together, and a
+particle at the apex meets the base with its AV only, without Coulomb friction.  What the
+model lacks for a converged run-out is that friction for particles at the apex (a basal
+contact law), not a better gradient.
 """
 import numpy as np
 import pytest
