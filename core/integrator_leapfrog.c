@@ -105,8 +105,9 @@ static double stability_limit(const struct sim *s, double amax, double *lim)
     lim[1] = amax > 0.0 ? 0.25 * sqrt(p->h / amax) : INFINITY;
     lim[2] = p->nu > 0.0 && water ? 0.125 * p->h * p->h / p->nu : INFINITY;
     lim[3] = s->n_soil > 0 ? 0.25 * p->h / s->soil_cp : INFINITY; /* elastic waves, c_p */
-    if (s->n_soil > 0 && p->soil_av_alpha > 0.0 && p->soil_av_length > 0.0) /* the AV as a viscosity */
-        lim[3] = fmin(lim[3], p->h * p->h / (p->soil_av_alpha * s->soil_cp * p->soil_av_length)); /* 0.125 h^2 / nu, nu = alpha c l / 8 (2D) */
+    /* a fixed AV length: its viscosity nu = alpha c_p l / 8 (2D), limit 0.125 h^2 / nu */
+    if (s->n_soil > 0 && p->soil_av_alpha > 0.0 && p->soil_av_length > 0.0)
+        lim[3] = fmin(lim[3], p->h * p->h / (p->soil_av_alpha * s->soil_cp * p->soil_av_length));
     return p->cfl * fmin(fmin(lim[0], lim[3]), fmin(lim[1], lim[2]));
 }
 
