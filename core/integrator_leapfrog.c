@@ -341,7 +341,7 @@ int sph_prepare(struct sim *s)
         return sim_error(s, SPH_EINVAL,
                          "sph_prepare: dt_fixed = %g s exceeds the stability limit %g s (cfl %g x min of "
                          "sound 0.25 h/c0 = %g, force 0.25 sqrt(h/|a|) = %g, viscous 0.125 h^2/nu = %g, "
-                         "elastic 0.25 h/c_p = %g)",
+                         "elastic 0.25 h/c_p (or the soil AV viscous limit) = %g)",
                          s->par.dt_fixed, dt, s->par.cfl, lim[0], lim[1], lim[2], lim[3]);
     s->dt = s->par.dt_fixed > 0.0 ? s->par.dt_fixed : dt;
     s->prepared = 1;
