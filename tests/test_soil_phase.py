@@ -105,18 +105,22 @@ def test_water_scene_rejects_soil_options():
         scoursph.Simulation(cfg)
 
 
+def shear_scene_cp():
+    """P-wave speed sqrt((K + 4G/3)/rho) of shear_scene's soil (E = 15 MPa, nu = 0.35, 1800 kg/m3)."""
+    K, G = 15e6 / (3 * (1 - 2 * 0.35)), 15e6 / (2 * 1.35)
+    return math.sqrt((K + 4 * G / 3) / 1800)
+
+
 def test_time_step_has_the_elastic_wave_limit():
     sim = scoursph.Simulation(shear_scene())
-    K, G = 15e6 / (3 * (1 - 2 * 0.35)), 15e6 / (2 * 1.35)
-    cp = math.sqrt((K + 4 * G / 3) / 1800)
+    cp = shear_scene_cp()
     assert sim.dt_limit == pytest.approx(0.25 * 0.012 / cp, rel=1e-12)
 
 
 def test_time_step_has_the_viscous_limit_of_a_fixed_av_length():
     # alpha c_p l / 8 is the 2D viscosity of the AV (Monaghan 2005), 0.125 h^2 / nu its limit;
     # with l = h it never binds (h / (alpha c_p) > 0.25 h / c_p for alpha < 4)
-    K, G = 15e6 / (3 * (1 - 2 * 0.35)), 15e6 / (2 * 1.35)
-    cp = math.sqrt((K + 4 * G / 3) / 1800)
+    cp = shear_scene_cp()
     for length, alpha in ((0.012, 0.1), (0.6, 0.5)):
         cfg = shear_scene()
         cfg["materials"]["soil"]["artificial_viscosity"] = dict(alpha=alpha, beta=0.0, length=length)

@@ -116,11 +116,16 @@ def failure_angle(sim, ids0, x0, y0, h0):
     return float(np.degrees(np.arctan(-np.polyfit(xs, ys, 1)[0])))
 
 
-def run_collapse(overrides=(), t_end=T_END, h0=H0):
-    sim = scoursph.Simulation(CONFIG / "validation" / "granular_collapse.yaml", list(overrides))
+def initial_soil(sim):
+    """Ids and initial positions of the soil particles, sorted by id (for failure_angle)."""
     soil = sim.type == 3
     order = np.argsort(sim.id[soil])
-    ids0, x0, y0 = sim.id[soil][order].copy(), sim.x[soil][order].copy(), sim.y[soil][order].copy()
+    return sim.id[soil][order].copy(), sim.x[soil][order].copy(), sim.y[soil][order].copy()
+
+
+def run_collapse(overrides=(), t_end=T_END, h0=H0):
+    sim = scoursph.Simulation(CONFIG / "validation" / "granular_collapse.yaml", list(overrides))
+    ids0, x0, y0 = initial_soil(sim)
     ke, front, angle = [], [], None
     while sim.time < t_end - 1e-9:
         if angle is None and sim.time >= T_FAILURE - 1e-9:
@@ -184,9 +189,7 @@ def early_failure_angle(psi):
     """Item (4)'s angle at T_FAILURE of the same column with dilatancy angle psi [deg]."""
     sim = scoursph.Simulation(CONFIG / "validation" / "granular_collapse.yaml",
                               [f"materials.soil.dilatancy_angle={psi!r}"])
-    soil = sim.type == 3
-    order = np.argsort(sim.id[soil])
-    ids0, x0, y0 = sim.id[soil][order].copy(), sim.x[soil][order].copy(), sim.y[soil][order].copy()
+    ids0, x0, y0 = initial_soil(sim)
     sim.advance_to(T_FAILURE)
     return failure_angle(sim, ids0, x0, y0, H0)
 
