@@ -152,12 +152,12 @@ void fluid_wcsph_wall_pressure(struct sim *s)
      * water records only (coupling_seepage_view), compiled apart so the others keep their loop */
     const struct seep_view *vw = coupling_seepage_view(s, SEEP_VIEW_WATER);
     if (vw) {
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, 64)
         for (long kw = 0; kw < nall; kw++)
             if (s->pd[kw].type == SPH_WALL) wall_pressure_one(s, &k, kw, vw);
         return;
     }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, 64)
     for (long kw = 0; kw < nall; kw++)
         if (s->pd[kw].type == SPH_WALL) wall_pressure_one(s, &k, kw, NULL);
 }

@@ -142,7 +142,7 @@ static int kick_and_check(struct sim *s, double half)
     const double *g = s->par.gravity, *lo = s->par.domain_lo;
     if (s->seep && half > 0.0) coupling_seepage_kick(s, s->vxh, s->vyh, half, 0.0);
     const double *dvx = coupling_seepage_dv(s, 0), *dvy = coupling_seepage_dv(s, 1);
-#pragma omp parallel for schedule(static) reduction(max : rho_err, v2max, a2max) \
+#pragma omp parallel for schedule(static, 64) reduction(max : rho_err, v2max, a2max) \
     reduction(+ : nonfinite, ek, ep, ep_lo)
     for (long i = 0; i < n; i++) {
         const int t = s->type[i];
@@ -219,7 +219,7 @@ static int kick_drift(struct sim *s, double dt)
     if (s->seep) coupling_seepage_kick(s, s->vx, s->vy, half, dt); /* drag over dt/2 and dt */
     const double *dhx = coupling_seepage_dv(s, 0), *dhy = coupling_seepage_dv(s, 1);
     const double *dpx = coupling_seepage_dv(s, 2), *dpy = coupling_seepage_dv(s, 3);
-#pragma omp parallel for schedule(static) reduction(max : first_out)
+#pragma omp parallel for schedule(static, 64) reduction(max : first_out)
     for (long i = 0; i < n; i++) {
         const int t = s->type[i];
         if (t != SPH_FLUID && t != SPH_SOIL) continue;

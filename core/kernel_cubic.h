@@ -52,16 +52,27 @@ static inline double kernel_cubic_dwdr(const struct kernel_cubic *k, double q)
 }
 
 /* W(q) and dW/dr / r for 0 < q < 2 without branches (both pieces, then a select), for the
- * pair loops where the q < 1 test is unpredictable.  inv_r = 1 / r [m^-1]. */
-static inline void kernel_cubic_w_grad(const struct kernel_cubic *k, double q, double inv_r, double *w,
-                                       double *fw)
+ * pair loops where the q < 1 test is unpredictable.  inv_r = 1 / r [m^-1].  The two halves
+ * alone, for loops that need W only for some pairs (the same values). */
+static inline double kernel_cubic_pair_w(const struct kernel_cubic *k, double q)
 {
     double t = 2.0 - q;
     double w_in = 2.0 / 3.0 - q * q + 0.5 * q * q * q, w_out = t * t * t / 6.0;
+    return k->a_d * (q < 1.0 ? w_in : w_out);
+}
+
+static inline double kernel_cubic_pair_fw(const struct kernel_cubic *k, double q, double inv_r)
+{
+    double t = 2.0 - q;
     double g_in = q * (-2.0 + 1.5 * q), g_out = -0.5 * t * t;
-    int inner = q < 1.0;
-    *w = k->a_d * (inner ? w_in : w_out);
-    *fw = k->grad_c * (inner ? g_in : g_out) * inv_r;
+    return k->grad_c * (q < 1.0 ? g_in : g_out) * inv_r;
+}
+
+static inline void kernel_cubic_w_grad(const struct kernel_cubic *k, double q, double inv_r, double *w,
+                                       double *fw)
+{
+    *w = kernel_cubic_pair_w(k, q);
+    *fw = kernel_cubic_pair_fw(k, q, inv_r);
 }
 
 /* Public wrappers (exercised by the unit tests through the C self-test). */

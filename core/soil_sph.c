@@ -82,7 +82,7 @@ static void artificial_stress_one(double eps, double rho, const double sig[4], d
 static void artificial_stress_all(struct sim *s, double eps)
 {
     const long nall = s->n + s->n_ghost;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, 64)
     for (long i = 0; i < nall; i++) {
         if (s->type[i] != SPH_SOIL) continue;
         double sig[4] = { s->sxx[i], s->syy[i], s->szz[i], s->sxy[i] }, r[3];
@@ -110,7 +110,7 @@ static int soil_pack(struct sim *s, int with_as)
         }
         s->spd_cap = cap;
     }
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, 64)
     for (long k = 0; k < nall; k++) {
         const struct pair_data *d = &s->pd[k];
         if (d->type != SPH_SOIL) continue;
@@ -130,14 +130,12 @@ static int soil_pack(struct sim *s, int with_as)
     return 0;
 }
 
-/* Pair terms of soil record a with neighbour q (soil or no-slip wall), x_ij = (dx, dy). */
+/* Pair terms of soil record a with neighbour q (soil or no-slip wall), x_ij = (dx, dy), r^2,
+ * q = r/h and dW/dr / r (soil_geometry); W itself only where R is on. */
 static void soil_pair(const struct sim *s, const struct soil_ctx *c, const struct pair_data *a,
                       const struct soil_pair_data *si, const struct pair_data *q, const struct soil_pair_data *sq,
-                      double dx, double dy, double r2, struct soil_acc *acc)
+                      double dx, double dy, double r2, double q_h, double fw, struct soil_acc *acc)
 {
-    const double r = sqrt(r2);
-    double wij, fw;
-    kernel_cubic_w_grad(&c->k, r * c->k.inv_h, 1.0 / r, &wij, &fw);
     const double gwx = fw * dx, gwy = fw * dy; /* grad_i W_ij */
     const struct soil_pair_data *sj = sq;
     double vjx = q->vx, vjy = q->vy, volj;
@@ -162,7 +160,7 @@ static void soil_pair(const struct sim *s, const struct soil_ctx *c, const struc
     acc->drho -= mj * (vjix * gwx + vjiy * gwy);
     double txx = si->sxx + sj->sxx, tyy = si->syy + sj->syy, txy = si->sxy + sj->sxy;
     if (si->has_r || sj->has_r) { /* REF3 Eq. 4.5; f^n (a pow) only where either side has R */
-        double fn = pow(wij * c->inv_wdx, c->as_n);
+        double fn = pow(kernel_cubic_pair_w(&c->k, q_h) * c->inv_wdx, c->as_n);
         txx += fn * (si->rxx + sj->rxx);
         tyy += fn * (si->ryy + sj->ryy);
         txy += fn * (si->rxy + sj->rxy);
@@ -191,8 +189,64 @@ static inline void row_of(const struct cell_grid *g, long k, int dy, long *b, lo
 
 #define SOIL_HIT_CHUNK 256
 
+/* The neighbours of one soil record in a run of candidates, in order: their record numbers,
+ * x_ij, r^2, q = r/h and dW/dr / r. */
+struct soil_hits {
+    long k[SOIL_HIT_CHUNK];
+    double dx[SOIL_HIT_CHUNK], dy[SOIL_HIT_CHUNK], r2[SOIL_HIT_CHUNK], q[SOIL_HIT_CHUNK], fw[SOIL_HIT_CHUNK];
+};
+
+/* The records of [b, e) (cell order) that soil record a interacts with: soil and no-slip wall
+ * records within the support, r > 0, in order, picked without branches (the test costs no
+ * mispredictions).  Coupled scenes read the view instead (only soil, wall and screen records,
+ * in the same order; the records' own k in hit). */
+static int soil_select(const struct pair_data *pd, const struct seep_view *vw, const struct pair_data *a, long b,
+                       long e, double supp2, struct soil_hits *h)
+{
+    int nh = 0;
+    if (vw) {
+        const struct seep_vrec *vr = vw->rec;
+        for (long v = b; v < e; v++) {
+            double ddx = a->x - vr[v].x, ddy = a->y - vr[v].y, r2 = ddx * ddx + ddy * ddy;
+            h->k[nh] = vr[v].k;
+            h->dx[nh] = ddx;
+            h->dy[nh] = ddy;
+            nh += !(r2 >= supp2) & !(r2 <= 0.0);
+        }
+        return nh;
+    }
+    for (long kk = b; kk < e; kk++) {
+        const struct pair_data *q = &pd[kk];
+        double ddx = a->x - q->x, ddy = a->y - q->y, r2 = ddx * ddx + ddy * ddy;
+        h->k[nh] = kk;
+        h->dx[nh] = ddx;
+        h->dy[nh] = ddy;
+        nh += !(r2 >= supp2) & !(r2 <= 0.0) & ((q->type == SPH_SOIL) | (q->type == SPH_WALL));
+    }
+    return nh;
+}
+
+/* r^2, q and dW/dr / r of the selected hits: a loop over plain arrays with a square root and a
+ * division per pair, which the compiler vectorises (4 pairs per instruction with AVX2, picked
+ * at run time where the CPU has it; the same IEEE operations, so the same values).  It needs
+ * -fno-trapping-math (_build.py), which lets the compiler evaluate both kernel pieces and
+ * select, as the source says. */
+__attribute__((target_clones("avx2", "default")))
+static void soil_geometry(const struct kernel_cubic *k, int nh, struct soil_hits *h)
+{
+    const struct kernel_cubic kc = *k; /* constants in registers: h's doubles cannot alias them */
+    const double *restrict dx = h->dx, *restrict dy = h->dy;
+    double *restrict r2o = h->r2, *restrict qo = h->q, *restrict fwo = h->fw;
+    for (int hh = 0; hh < nh; hh++) {
+        const double r2 = dx[hh] * dx[hh] + dy[hh] * dy[hh], r = sqrt(r2), q = r * kc.inv_h;
+        r2o[hh] = r2;
+        qo[hh] = q;
+        fwo[hh] = kernel_cubic_pair_fw(&kc, q, 1.0 / r);
+    }
+}
+
 /* Gather over the neighbours of soil record ki (fixed cell order), then the rates. */
-static void soil_rates_one(struct sim *s, const struct soil_ctx *c, long ki)
+static void soil_rates_one(struct sim *s, const struct soil_ctx *c, long ki, struct soil_hits *h)
 {
     const struct pair_data *pd = s->pd, *a = &pd[ki];
     const long i = a->idx;
@@ -203,32 +257,17 @@ static void soil_rates_one(struct sim *s, const struct soil_ctx *c, long ki)
     for (int dy = -1; dy <= 1; dy++) {
         long b, e;
         row_of(&s->grid, ki, dy, &b, &e);
-        if (vw) { /* coupled: only the soil, wall and screen records, in the same order; the ones in
-                   * the support picked without branches (the same test), then their pair terms */
-            const struct seep_vrec *vr = vw->rec;
-            int hit[SOIL_HIT_CHUNK];
-            for (long cb = vw->pre[b], ve = vw->pre[e]; cb < ve; cb += SOIL_HIT_CHUNK) {
-                const long ce = ve - cb > SOIL_HIT_CHUNK ? cb + SOIL_HIT_CHUNK : ve;
-                int nh = 0;
-                for (long v = cb; v < ce; v++) {
-                    double ddx = a->x - vr[v].x, ddy = a->y - vr[v].y, r2 = ddx * ddx + ddy * ddy;
-                    hit[nh] = (int)(v - cb);
-                    nh += !(r2 >= c->supp2) & !(r2 <= 0.0);
-                }
-                for (int hh = 0; hh < nh; hh++) {
-                    const struct seep_vrec *q = &vr[cb + hit[hh]];
-                    double ddx = a->x - q->x, ddy = a->y - q->y, r2 = ddx * ddx + ddy * ddy;
-                    soil_pair(s, c, a, si, &pd[q->k], &s->spd[q->k], ddx, ddy, r2, &acc);
-                }
-            }
-            continue;
+        if (vw) {
+            b = vw->pre[b];
+            e = vw->pre[e];
         }
-        for (long kk = b; kk < e; kk++) {
-            const struct pair_data *q = &pd[kk];
-            if (q->type != SPH_SOIL && q->type != SPH_WALL) continue;
-            double ddx = a->x - q->x, ddy = a->y - q->y, r2 = ddx * ddx + ddy * ddy;
-            if (r2 >= c->supp2 || r2 <= 0.0) continue;
-            soil_pair(s, c, a, si, q, &s->spd[kk], ddx, ddy, r2, &acc);
+        for (long cb = b; cb < e; cb += SOIL_HIT_CHUNK) {
+            const long ce = e - cb > SOIL_HIT_CHUNK ? cb + SOIL_HIT_CHUNK : e;
+            const int nh = soil_select(pd, vw, a, cb, ce, c->supp2, h);
+            soil_geometry(&c->k, nh, h);
+            for (int hh = 0; hh < nh; hh++)
+                soil_pair(s, c, a, si, &pd[h->k[hh]], &s->spd[h->k[hh]], h->dx[hh], h->dy[hh], h->r2[hh], h->q[hh],
+                          h->fw[hh], &acc);
         }
     }
     s->ax[i] = acc.ax + c->gx;
@@ -270,9 +309,13 @@ int soil_sph_rates(struct sim *s)
     const long nall = s->n + s->n_ghost, n = s->n;
     /* dynamic: the soil records lie in one part of the cell order (a mound under water), so
      * static halves would give one thread all of them; a gather, so the result is the same */
-#pragma omp parallel for schedule(dynamic, 128)
-    for (long ki = 0; ki < nall; ki++)
-        if (s->pd[ki].type == SPH_SOIL && s->pd[ki].idx < n) soil_rates_one(s, &c, ki);
+#pragma omp parallel
+    {
+        struct soil_hits h; /* per thread */
+#pragma omp for schedule(dynamic, 32)
+        for (long ki = 0; ki < nall; ki++)
+            if (s->pd[ki].type == SPH_SOIL && s->pd[ki].idx < n) soil_rates_one(s, &c, ki, &h);
+    }
     return 0;
 }
 

@@ -47,7 +47,7 @@ ffibuilder.set_source(
     library_dirs=_libdirs,
     runtime_library_dirs=_libdirs,
     libraries=_libs + ["m"],
-    extra_compile_args=["-std=c99", "-O3", "-fopenmp", "-fno-math-errno", "-Wall", "-Wextra"] + _extra,
+    extra_compile_args=["-std=c99", "-O3", "-fopenmp", "-fno-math-errno", "-fno-trapping-math", "-Wall", "-Wextra"] + _extra,
     extra_link_args=["-fopenmp"],
 )
 
