@@ -130,14 +130,27 @@ static int soil_pack(struct sim *s, int with_as)
     return 0;
 }
 
-/* Pair terms of soil record a with neighbour q (soil or no-slip wall), x_ij = (dx, dy), r^2,
- * q = r/h and dW/dr / r (soil_geometry); W itself only where R is on. */
-static void soil_pair(const struct sim *s, const struct soil_ctx *c, const struct pair_data *a,
-                      const struct soil_pair_data *si, const struct pair_data *q, const struct soil_pair_data *sq,
-                      double dx, double dy, double r2, double q_h, double fw, struct soil_acc *acc)
+#define SOIL_HIT_CHUNK 256
+
+/* The neighbours of one soil record in a run of candidates, in order: their record numbers,
+ * x_ij, r^2, q = r/h, dW/dr / r, and of the pair terms the stress sum t (xx, yy, xy) and the
+ * artificial viscosity's numerator and denominator, then Pi itself. */
+struct soil_hits {
+    long k[SOIL_HIT_CHUNK];
+    double dx[SOIL_HIT_CHUNK], dy[SOIL_HIT_CHUNK], r2[SOIL_HIT_CHUNK], q[SOIL_HIT_CHUNK], fw[SOIL_HIT_CHUNK];
+    double txx[SOIL_HIT_CHUNK], tyy[SOIL_HIT_CHUNK], txy[SOIL_HIT_CHUNK], num[SOIL_HIT_CHUNK], den[SOIL_HIT_CHUNK];
+};
+
+/* Pair terms of soil record a with the neighbour q of hit hh (soil or no-slip wall), first
+ * part: the velocity gradient and continuity sums, the stress sum of the momentum equation and
+ * the two halves of Pi (the division is soil_av_divide's, vectorised). */
+static void soil_pair_first(const struct sim *s, const struct soil_ctx *c, const struct pair_data *a,
+                            const struct soil_pair_data *si, struct soil_hits *h, int hh, struct soil_acc *acc)
 {
+    const struct pair_data *q = &s->pd[h->k[hh]];
+    const double dx = h->dx[hh], dy = h->dy[hh], fw = h->fw[hh];
     const double gwx = fw * dx, gwy = fw * dy; /* grad_i W_ij */
-    const struct soil_pair_data *sj = sq;
+    const struct soil_pair_data *sj = &s->spd[h->k[hh]];
     double vjx = q->vx, vjy = q->vy, volj;
     if (q->type == SPH_WALL) { /* dummy wall: the soil particle's stress, extrapolated velocity */
         long j = q->idx;
@@ -160,20 +173,39 @@ static void soil_pair(const struct sim *s, const struct soil_ctx *c, const struc
     acc->drho -= mj * (vjix * gwx + vjiy * gwy);
     double txx = si->sxx + sj->sxx, tyy = si->syy + sj->syy, txy = si->sxy + sj->sxy;
     if (si->has_r || sj->has_r) { /* REF3 Eq. 4.5; f^n (a pow) only where either side has R */
-        double fn = pow(kernel_cubic_pair_w(&c->k, q_h) * c->inv_wdx, c->as_n);
+        double fn = pow(kernel_cubic_pair_w(&c->k, h->q[hh]) * c->inv_wdx, c->as_n);
         txx += fn * (si->rxx + sj->rxx);
         tyy += fn * (si->ryy + sj->ryy);
         txy += fn * (si->rxy + sj->rxy);
     }
+    h->txx[hh] = txx;
+    h->tyy[hh] = tyy;
+    h->txy[hh] = txy;
     const double vdotr = -(vjix * dx + vjiy * dy); /* v_ij . x_ij */
-    { /* Monaghan AV, REF2 Eq. 4.1, branch-free: zero for receding pairs; one division:
-       * Pi = (-alpha c phi + beta phi^2) / rho_bar, phi = h v.x / D, D = r^2 + eta^2 */
-        const double hv = c->l_av * (vdotr < 0.0 ? vdotr : 0.0), d2 = r2 + c->eta2;
-        const double rsum = a->rho + (q->type == SPH_WALL ? a->rho : q->rho); /* 2 rho_bar */
-        const double pi = 2.0 * hv * (c->beta_av * hv - c->alpha_c * d2) / (d2 * d2 * rsum);
-        txx -= pi;
-        tyy -= pi;
-    }
+    /* Monaghan AV, REF2 Eq. 4.1, branch-free: zero for receding pairs; one division:
+     * Pi = (-alpha c phi + beta phi^2) / rho_bar, phi = h v.x / D, D = r^2 + eta^2 */
+    const double hv = c->l_av * (vdotr < 0.0 ? vdotr : 0.0), d2 = h->r2[hh] + c->eta2;
+    const double rsum = a->rho + (q->type == SPH_WALL ? a->rho : q->rho); /* 2 rho_bar */
+    h->num[hh] = 2.0 * hv * (c->beta_av * hv - c->alpha_c * d2);
+    h->den[hh] = d2 * d2 * rsum;
+}
+
+/* Pi = num / den of the hits, in place in num: plain arrays, vectorised as soil_geometry. */
+__attribute__((target_clones("avx2", "default")))
+static void soil_av_divide(int nh, struct soil_hits *h)
+{
+    double *restrict num = h->num;
+    const double *restrict den = h->den;
+    for (int hh = 0; hh < nh; hh++) num[hh] = num[hh] / den[hh];
+}
+
+/* Second part: the momentum pair term with Pi, and the contact force of a rigid body's wall. */
+static inline void soil_pair_force(const struct sim *s, const struct pair_data *a, const struct soil_hits *h,
+                                   int hh, struct soil_acc *acc)
+{
+    const struct pair_data *q = &s->pd[h->k[hh]];
+    const double fw = h->fw[hh], gwx = fw * h->dx[hh], gwy = fw * h->dy[hh], pi = h->num[hh], mj = q->m;
+    const double txx = h->txx[hh] - pi, tyy = h->tyy[hh] - pi, txy = h->txy[hh];
     const double fx = mj * (txx * gwx + txy * gwy), fy = mj * (txy * gwx + tyy * gwy);
     acc->ax += fx;
     acc->ay += fy;
@@ -186,15 +218,6 @@ static inline void row_of(const struct cell_grid *g, long k, int dy, long *b, lo
     int cy = cc / g->nx;
     neighbour_cells_row(g, cc - cy * g->nx, cy, dy, b, e);
 }
-
-#define SOIL_HIT_CHUNK 256
-
-/* The neighbours of one soil record in a run of candidates, in order: their record numbers,
- * x_ij, r^2, q = r/h and dW/dr / r. */
-struct soil_hits {
-    long k[SOIL_HIT_CHUNK];
-    double dx[SOIL_HIT_CHUNK], dy[SOIL_HIT_CHUNK], r2[SOIL_HIT_CHUNK], q[SOIL_HIT_CHUNK], fw[SOIL_HIT_CHUNK];
-};
 
 /* The records of [b, e) (cell order) that soil record a interacts with: soil and no-slip wall
  * records within the support, r > 0, in order, picked without branches (the test costs no
@@ -265,9 +288,9 @@ static void soil_rates_one(struct sim *s, const struct soil_ctx *c, long ki, str
             const long ce = e - cb > SOIL_HIT_CHUNK ? cb + SOIL_HIT_CHUNK : e;
             const int nh = soil_select(pd, vw, a, cb, ce, c->supp2, h);
             soil_geometry(&c->k, nh, h);
-            for (int hh = 0; hh < nh; hh++)
-                soil_pair(s, c, a, si, &pd[h->k[hh]], &s->spd[h->k[hh]], h->dx[hh], h->dy[hh], h->r2[hh], h->q[hh],
-                          h->fw[hh], &acc);
+            for (int hh = 0; hh < nh; hh++) soil_pair_first(s, c, a, si, h, hh, &acc);
+            soil_av_divide(nh, h);
+            for (int hh = 0; hh < nh; hh++) soil_pair_force(s, a, h, hh, &acc);
         }
     }
     s->ax[i] = acc.ax + c->gx;
