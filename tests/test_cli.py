@@ -157,3 +157,20 @@ def test_bench_speed_times_a_coupled_scene(tmp_path):
     assert r["particle_steps_per_s"] == pytest.approx(r["particles"] * r["steps"] / r["wall_s"])
     assert "| coupled | 0.02 |" in speed_table(res)
     assert speed_figure(res, tmp_path / "s.png").stat().st_size > 0
+
+
+def test_soil_bench_keeps_the_fastest_of_its_repeats(tmp_path):
+    """bench --soil times each run `repeat` times and keeps the fastest (rows without a rate, an
+    unstable run, are not picked); --repeat 0 is refused before any run, naming the option."""
+    from scoursph.bench_soil import _best, run_soil_bench
+
+    rows = [dict(particle_steps_per_s=r, tag=k) for k, r in enumerate([2.0e6, None, 3.0e6, 2.5e6])]
+    best = _best(rows)
+    assert best["tag"] == 2 and best["repeats"] == 4
+    res = run_soil_bench(spacings=[0.01], threads=[1], window=0.002, t_end=0.004, repeat=2)
+    (row,) = res["timing"]
+    assert res["repeat"] == 2 and len(row["soil_all"]) == len(row["water_all"]) == 2
+    assert row["particle_steps_per_s"] == max(row["soil_all"])
+    assert row["water"]["particle_steps_per_s"] == max(row["water_all"])
+    r = run_cli("bench", "--soil", "--repeat", "0", "--json", tmp_path / "bench.json")
+    assert r.returncode == 2 and "--repeat" in r.stderr, r.stderr

@@ -5,7 +5,8 @@ spacings ``SPACINGS`` (dx and dx/2).  For each spacing and thread count the firs
 simulated seconds are timed with output off; particle-steps/s counts every real particle (soil +
 wall) per step over the stepping wall time.  The water figure at the same size is the dam break
 (config/dam_break.yaml) with as many fluid particles as the collapse has soil particles, timed
-the same way in the same sitting, and the ratio soil / water is reported (target >= 0.6).
+the same way in the same sitting, and the ratio soil / water is reported (target >= 0.6).  Each
+soil and water timing is repeated (``repeat``, interleaved) and the fastest of each is kept.
 Then, on 2 threads, each spacing runs to ``t_end`` and the normalised runout
 (L_inf - L0)/L0 is compared with the planar law 1.2 a (Lube et al. 2005; see
 ../shared/reference/lube_2005_collapse.md and tests/validation/test_granular_collapse.py).
@@ -50,29 +51,44 @@ def collapse_full(config: Path, dx: float, t_end: float) -> dict:
                 runout=runout, runout_law=law, runout_rel_error=runout / law - 1.0, status=status)
 
 
+def _best(rows: list) -> dict:
+    """The fastest of repeated timings of one run (the least disturbed by other load)."""
+    ok = [r for r in rows if r["particle_steps_per_s"]]
+    return dict(max(ok, key=lambda r: r["particle_steps_per_s"]) if ok else rows[0], repeats=len(rows))
+
+
 def run_soil_bench(spacings: Sequence[float] = SPACINGS, threads: Sequence[int] = (1, 2), window: float = 0.05,
-                   t_end: float = 0.7, config: str | None = None, water_config: str | None = None,
+                   t_end: float = 0.7, config: str | None = None, water_config: str | None = None, repeat: int = 3,
                    log: Callable[[str], None] = lambda m: None) -> dict:
+    """Soil vs water timing (each pair timed ``repeat`` times, interleaved, and the fastest of each
+    kept: on a shared machine the run to run spread is 10-40 %), then the full runs."""
+    if repeat < 1:
+        raise ValueError(f"repeat must be >= 1, got {repeat}")
     config = _find(config, "config/validation/granular_collapse.yaml")
     water = _find(water_config, "config/dam_break.yaml")
     width, _, _ = dambreak_scales(load_config(water))
     result = dict(benchmark="granular_collapse", config=str(config), water_config=str(water), window_s=window,
-                  t_end=t_end, date=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
+                  t_end=t_end, repeat=repeat, date=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
                   machine=dict(_machine(), load_average_start=_load_average()), timing=[], full=[])
     before = set_threads(None)
     try:
         for dx in spacings:
             for nt in threads:
-                log(f"bench --soil: timing collapse dx = {dx:g} m on {nt} thread(s), first {window:g} s")
-                sim = Simulation(config, [f"particles.spacing={dx!r}"], threads=nt)
-                n_soil = int(np.sum(sim.type == SOIL_KIND))
-                soil_row = dict(spacing=dx, soil=n_soil, **timed_advance(sim, window))
-                log(f"bench --soil: timing dam break with {n_soil} fluid particles on {nt} thread(s)")
-                wsim = Simulation(water, [f"particles.spacing={spacing_for(n_soil, width)!r}"], threads=nt)
-                water_row = timed_advance(wsim, 2.0 * window)
-                water_row["fluid"] = int(wsim.diagnostics()["n_fluid"])
+                soil_rows, water_rows = [], []
+                for k in range(repeat):
+                    log(f"bench --soil: timing collapse dx = {dx:g} m on {nt} thread(s), first {window:g} s "
+                        f"({k + 1}/{repeat})")
+                    sim = Simulation(config, [f"particles.spacing={dx!r}"], threads=nt)
+                    n_soil = int(np.sum(sim.type == SOIL_KIND))
+                    soil_rows.append(dict(spacing=dx, soil=n_soil, **timed_advance(sim, window)))
+                    log(f"bench --soil: timing dam break with {n_soil} fluid particles on {nt} thread(s)")
+                    wsim = Simulation(water, [f"particles.spacing={spacing_for(n_soil, width)!r}"], threads=nt)
+                    water_rows.append(dict(timed_advance(wsim, 2.0 * window), fluid=int(wsim.diagnostics()["n_fluid"])))
+                soil_row, water_row = _best(soil_rows), _best(water_rows)
                 s, w = soil_row["particle_steps_per_s"], water_row["particle_steps_per_s"]
-                result["timing"].append(dict(soil_row, water=water_row, ratio=s / w if s and w else None))
+                result["timing"].append(dict(soil_row, water=water_row, ratio=s / w if s and w else None,
+                                             soil_all=[r["particle_steps_per_s"] for r in soil_rows],
+                                             water_all=[r["particle_steps_per_s"] for r in water_rows]))
         for dx in spacings:
             log(f"bench --soil: full collapse run dx = {dx:g} m to t = {t_end:g} s on {FULL_THREADS} threads")
             result["full"].append(collapse_full(config, dx, t_end))
@@ -87,7 +103,8 @@ def run_soil_bench(spacings: Sequence[float] = SPACINGS, threads: Sequence[int] 
 
 def format_soil_table(result: dict) -> str:
     rows = [f"granular collapse (soil), output off, first {result['window_s']:g} s simulated; water = dam break "
-            f"with as many fluid particles, same threads (particle-steps/s over the stepping wall time)",
+            f"with as many fluid particles, same threads (particle-steps/s over the stepping wall time, the best "
+            f"of {result.get('repeat', 1)} interleaved timings)",
             f"{'dx [m]':>8} {'soil':>6} {'particles':>9} {'threads':>7} {'steps':>6} {'wall [s]':>8} "
             f"{'soil p-steps/s':>15} {'water p-steps/s':>16} {'soil/water':>10}"]
     for r in result["timing"]:

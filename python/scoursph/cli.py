@@ -152,7 +152,11 @@ def cmd_bench(args) -> int:
 
     if args.soil:
         from . import bench_soil
-        result = bench_soil.run_soil_bench(threads=args.threads, log=lambda m: print(m, file=sys.stderr, flush=True),
+        if args.repeat < 1:
+            print(f"error: --repeat must be >= 1, got {args.repeat}", file=sys.stderr)
+            return 2
+        result = bench_soil.run_soil_bench(threads=args.threads, repeat=args.repeat,
+                                           log=lambda m: print(m, file=sys.stderr, flush=True),
                                            **({"spacings": [args.soil_dx, args.soil_dx / 2]} if args.soil_dx else {}))
         print(bench_soil.format_soil_table(result))
         out = bench.write_json(result, args.json.replace("bench.json", "bench_soil.json"))
@@ -212,6 +216,8 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the soil benchmark instead: granular collapse at dx and dx/2 (timing vs water at the "
                         "same size, runout vs 1.2 a); JSON next to --json as bench_soil.json")
     b.add_argument("--soil-dx", type=float, metavar="M", help="--soil: the coarser spacing (default 0.0025)")
+    b.add_argument("--repeat", type=int, default=3, metavar="N",
+                   help="--soil: time each soil and water run N times, interleaved, and keep the fastest (default 3)")
     b.add_argument("--no-seepage", action="store_true", help="skip the coupled Darcy permeameter runs")
     b.set_defaults(func=cmd_bench)
     return ap
