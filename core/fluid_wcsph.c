@@ -231,15 +231,13 @@ enum { RATE_CONT = 1, RATE_AV = 2, RATE_VISC = 4, RATE_XSPH = 8, RATE_VIEW = 16 
 /* Accumulated rates of one particle. */
 struct rate_acc { double ax, ay, drho, xsx, xsy; };
 
-/* Pair terms between fluid record a and neighbour record q (fluid or dummy wall). */
+/* Pair terms between fluid record a and neighbour record q (fluid or dummy wall), with r^2,
+ * dW/dr / r and W (kernel_cubic_pairs; W only with XSPH). */
 static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, const struct pair_data *a,
-                              const struct pair_data *q, double dx, double dy, double r2, struct rate_acc *acc,
-                              const int fl)
+                              const struct pair_data *q, double dx, double dy, double r2, double fw, double wij,
+                              struct rate_acc *acc, const int fl)
 {
-    const double rhoi = a->rho, rhoj = q->rho, mj = q->m;
-    const double r = sqrt(r2), qq = r * c->k.inv_h;
-    double wij, fw; /* W_ij and grad_i W_ij = fw x_ij */
-    kernel_cubic_w_grad(&c->k, qq, 1.0 / r, &wij, &fw);
+    const double rhoi = a->rho, rhoj = q->rho, mj = q->m; /* W_ij, and grad_i W_ij = fw x_ij */
     double pr2i = a->pr2, beta = 1.0;
     if (q->type != SPH_FLUID) { /* dummy wall (pressure from fluid_wcsph_wall_pressure) */
         pr2i = pr2i > 0.0 ? pr2i : 0.0;
@@ -273,15 +271,24 @@ static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, con
 
 #define HIT_CHUNK 256
 
+/* The hits of one fluid record in a run of candidates, in order: offsets in the run, x_ij and
+ * the kernel values of kernel_cubic_pairs. */
+struct fluid_hits {
+    int off[HIT_CHUNK];
+    double dx[HIT_CHUNK], dy[HIT_CHUNK], r2[HIT_CHUNK], q[HIT_CHUNK], fw[HIT_CHUNK], w[HIT_CHUNK];
+};
+
 /* Records of [b, e) within the kernel support of (xi, yi), excluding r = 0 (the particle
  * itself), written without branches so the support test costs no mispredictions. */
 static inline int gather_hits(const struct pair_data *pd, long b, long e, double xi, double yi, double supp2,
-                              int *hit)
+                              struct fluid_hits *h)
 {
     int nh = 0;
     for (long kk = b; kk < e; kk++) {
         double ddx = xi - pd[kk].x, ddy = yi - pd[kk].y, r2 = ddx * ddx + ddy * ddy;
-        hit[nh] = (int)(kk - b);
+        h->off[nh] = (int)(kk - b);
+        h->dx[nh] = ddx;
+        h->dy[nh] = ddy;
         nh += (r2 < supp2) & (r2 > 0.0);
     }
     return nh;
@@ -289,12 +296,14 @@ static inline int gather_hits(const struct pair_data *pd, long b, long e, double
 
 /* The same over the view records [b, e) (positions copied in record order). */
 static inline int gather_hits_view(const struct seep_vrec *vr, long b, long e, double xi, double yi, double supp2,
-                                   int *hit)
+                                   struct fluid_hits *h)
 {
     int nh = 0;
     for (long kk = b; kk < e; kk++) {
         double ddx = xi - vr[kk].x, ddy = yi - vr[kk].y, r2 = ddx * ddx + ddy * ddy;
-        hit[nh] = (int)(kk - b);
+        h->off[nh] = (int)(kk - b);
+        h->dx[nh] = ddx;
+        h->dy[nh] = ddy;
         nh += (r2 < supp2) & (r2 > 0.0);
     }
     return nh;
@@ -307,7 +316,7 @@ static inline __attribute__((always_inline)) void rates_one(struct sim *s, const
     const double xi = a->x, yi = a->y;
     const struct seep_vrec *vr = (fl & RATE_VIEW) ? c->vrec : NULL; /* NULL at compile time without */
     struct rate_acc acc = { 0, 0, 0, 0, 0 };
-    int hit[HIT_CHUNK];
+    struct fluid_hits h;
     for (int dy = -1; dy <= 1; dy++) {
         long b0, e;
         row_of(&s->grid, ki, dy, &b0, &e);
@@ -317,12 +326,14 @@ static inline __attribute__((always_inline)) void rates_one(struct sim *s, const
         }
         for (long b = b0; b < e; b += HIT_CHUNK) {
             long ee = e - b > HIT_CHUNK ? b + HIT_CHUNK : e;
-            int nh = vr ? gather_hits_view(vr, b, ee, xi, yi, c->supp2, hit) : gather_hits(pd, b, ee, xi, yi, c->supp2, hit);
-            for (int h = 0; h < nh; h++) {
-                const struct pair_data *q = &pd[vr ? vr[b + hit[h]].k : b + hit[h]];
-                double ddx = xi - q->x, ddy = yi - q->y, r2 = ddx * ddx + ddy * ddy;
+            int nh = vr ? gather_hits_view(vr, b, ee, xi, yi, c->supp2, &h) : gather_hits(pd, b, ee, xi, yi, c->supp2, &h);
+            kernel_cubic_pairs(&c->k, nh, h.dx, h.dy, h.r2, h.q, h.fw, (fl & RATE_XSPH) ? h.w : NULL);
+            for (int hh = 0; hh < nh; hh++) {
+                const struct pair_data *q = &pd[vr ? vr[b + h.off[hh]].k : b + h.off[hh]];
+                const double ddx = h.dx[hh], ddy = h.dy[hh], r2 = h.r2[hh];
                 if (q->type == SPH_WALL_REPULSIVE) repulsive_pair(c, ddx, ddy, r2, &acc.ax, &acc.ay);
-                else if (q->type <= SPH_WALL) fluid_pair(s, c, a, q, ddx, ddy, r2, &acc, fl); /* not soil, screens */
+                else if (q->type <= SPH_WALL) /* not soil, screens */
+                    fluid_pair(s, c, a, q, ddx, ddy, r2, h.fw[hh], (fl & RATE_XSPH) ? h.w[hh] : 0.0, &acc, fl);
             }
         }
     }

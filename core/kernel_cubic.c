@@ -3,6 +3,9 @@
  */
 #include "kernel_cubic.h"
 
+#include <math.h>
+#include <stddef.h>
+
 int kernel_cubic_init(struct kernel_cubic *k, double h, int dim)
 {
     if (!(h > 0.0)) return -1;
@@ -13,6 +16,34 @@ int kernel_cubic_init(struct kernel_cubic *k, double h, int dim)
     else return -1;
     k->grad_c = k->a_d / h;
     return 0;
+}
+
+/* A loop over plain arrays with a square root and a division per pair, which the compiler
+ * vectorises (4 pairs per instruction with AVX2, picked at run time where the CPU has it; the
+ * same IEEE operations as kernel_cubic_w_grad, so the same values).  It needs
+ * -fno-trapping-math (python/scoursph/_build.py), which lets the compiler evaluate both kernel
+ * pieces and select, as the source says. */
+__attribute__((target_clones("avx2", "default")))
+void kernel_cubic_pairs(const struct kernel_cubic *k, int n, const double *restrict dx, const double *restrict dy,
+                        double *restrict r2, double *restrict q, double *restrict fw, double *restrict w)
+{
+    const struct kernel_cubic kc = *k; /* in registers: the output arrays cannot alias it */
+    if (w) {
+        for (int i = 0; i < n; i++) {
+            const double rr = dx[i] * dx[i] + dy[i] * dy[i], r = sqrt(rr), qi = r * kc.inv_h;
+            r2[i] = rr;
+            q[i] = qi;
+            fw[i] = kernel_cubic_pair_fw(&kc, qi, 1.0 / r);
+            w[i] = kernel_cubic_pair_w(&kc, qi);
+        }
+        return;
+    }
+    for (int i = 0; i < n; i++) {
+        const double rr = dx[i] * dx[i] + dy[i] * dy[i], r = sqrt(rr), qi = r * kc.inv_h;
+        r2[i] = rr;
+        q[i] = qi;
+        fw[i] = kernel_cubic_pair_fw(&kc, qi, 1.0 / r);
+    }
 }
 
 double sph_kernel_w(double r, double h, int dim)

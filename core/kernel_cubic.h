@@ -75,6 +75,11 @@ static inline void kernel_cubic_w_grad(const struct kernel_cubic *k, double q, d
     *fw = kernel_cubic_pair_fw(k, q, inv_r);
 }
 
+/* The same for n pairs x_ij = (dx, dy), r > 0: r^2, q = r/h, dW/dr / r and, where w is not
+ * NULL, W (vectorised; kernel_cubic.c). */
+void kernel_cubic_pairs(const struct kernel_cubic *k, int n, const double *restrict dx, const double *restrict dy,
+                        double *restrict r2, double *restrict q, double *restrict fw, double *restrict w);
+
 /* Public wrappers (exercised by the unit tests through the C self-test). */
 double sph_kernel_w(double r, double h, int dim);
 double sph_kernel_dwdr(double r, double h, int dim);

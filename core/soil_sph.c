@@ -190,7 +190,7 @@ static void soil_pair_first(const struct sim *s, const struct soil_ctx *c, const
     h->den[hh] = d2 * d2 * rsum;
 }
 
-/* Pi = num / den of the hits, in place in num: plain arrays, vectorised as soil_geometry. */
+/* Pi = num / den of the hits, in place in num: plain arrays, vectorised as kernel_cubic_pairs. */
 __attribute__((target_clones("avx2", "default")))
 static void soil_av_divide(int nh, struct soil_hits *h)
 {
@@ -249,25 +249,6 @@ static int soil_select(const struct pair_data *pd, const struct seep_view *vw, c
     return nh;
 }
 
-/* r^2, q and dW/dr / r of the selected hits: a loop over plain arrays with a square root and a
- * division per pair, which the compiler vectorises (4 pairs per instruction with AVX2, picked
- * at run time where the CPU has it; the same IEEE operations, so the same values).  It needs
- * -fno-trapping-math (_build.py), which lets the compiler evaluate both kernel pieces and
- * select, as the source says. */
-__attribute__((target_clones("avx2", "default")))
-static void soil_geometry(const struct kernel_cubic *k, int nh, struct soil_hits *h)
-{
-    const struct kernel_cubic kc = *k; /* constants in registers: h's doubles cannot alias them */
-    const double *restrict dx = h->dx, *restrict dy = h->dy;
-    double *restrict r2o = h->r2, *restrict qo = h->q, *restrict fwo = h->fw;
-    for (int hh = 0; hh < nh; hh++) {
-        const double r2 = dx[hh] * dx[hh] + dy[hh] * dy[hh], r = sqrt(r2), q = r * kc.inv_h;
-        r2o[hh] = r2;
-        qo[hh] = q;
-        fwo[hh] = kernel_cubic_pair_fw(&kc, q, 1.0 / r);
-    }
-}
-
 /* Gather over the neighbours of soil record ki (fixed cell order), then the rates. */
 static void soil_rates_one(struct sim *s, const struct soil_ctx *c, long ki, struct soil_hits *h)
 {
@@ -287,7 +268,7 @@ static void soil_rates_one(struct sim *s, const struct soil_ctx *c, long ki, str
         for (long cb = b; cb < e; cb += SOIL_HIT_CHUNK) {
             const long ce = e - cb > SOIL_HIT_CHUNK ? cb + SOIL_HIT_CHUNK : e;
             const int nh = soil_select(pd, vw, a, cb, ce, c->supp2, h);
-            soil_geometry(&c->k, nh, h);
+            kernel_cubic_pairs(&c->k, nh, h->dx, h->dy, h->r2, h->q, h->fw, NULL);
             for (int hh = 0; hh < nh; hh++) soil_pair_first(s, c, a, si, h, hh, &acc);
             soil_av_divide(nh, h);
             for (int hh = 0; hh < nh; hh++) soil_pair_force(s, a, h, hh, &acc);
