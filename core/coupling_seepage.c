@@ -595,6 +595,17 @@ void coupling_seepage_coefficients(struct sim *s)
 /* Implicit drag of record k over tau (and tau2, nt = 2): dv of its slot into out[0..3].  With
  * u* = v*_self - v*_q for either phase, dv_self = -(tau / m_self) sum C u* / (1 + tau lambda).
  * Compiled for nt = 1 and 2; the self terms v + tau a are the same in every pair. */
+#define SEEP_KICK_CHUNK 64
+
+/* f = c / (1 + tau lambda) of n pairs: plain arrays, vectorised (AVX2 clone picked at run time;
+ * the same IEEE operations, so the same values as one pair at a time). */
+__attribute__((target_clones("avx2", "default")))
+static void kick_factors(int n, double tau, const double *restrict cc, const double *restrict lam,
+                         double *restrict f)
+{
+    for (int p = 0; p < n; p++) f[p] = cc[p] / (1.0 + tau * lam[p]); /* backward Euler of the relative velocity */
+}
+
 static inline __attribute__((always_inline)) void kick_one(const struct sim *s, const struct coupling_seepage *c,
                                                            long k, double tau, double tau2, double out[4],
                                                            const int nt)
@@ -608,25 +619,25 @@ static inline __attribute__((always_inline)) void kick_one(const struct sim *s, 
     double d0 = 0.0, d1 = 0.0, d2 = 0.0, d3 = 0.0;
     int np;
     const struct seep_pair *pp = pairs_of(c, k, &np);
-    for (int p = 0; p < np; p++) {
-        const int fl = SEEP_FLIP(pp[p].sf);
-        const long src = SEEP_SRC(pp[p].sf);
-        const double cc = pp[p].c;
-        const double lam = ri + rate[src];   /* lambda_ia = r_a + r_i */
-        const double sx = (fl & 1) ? -1.0 : 1.0, sy = (fl & 2) ? -1.0 : 1.0;
-        {
-            double ux = xi0 - sx * px0[src];
-            double uy = yi0 - sy * py0[src];
-            double f = cc / (1.0 + tau * lam);   /* backward Euler of the relative velocity */
-            d0 += f * ux;
-            d1 += f * uy;
+    double cc[SEEP_KICK_CHUNK], lam[SEEP_KICK_CHUNK], f0[SEEP_KICK_CHUNK], f1[SEEP_KICK_CHUNK];
+    for (int p0 = 0; p0 < np; p0 += SEEP_KICK_CHUNK) { /* in chunks: the factors first, then the sums in order */
+        const int m = np - p0 < SEEP_KICK_CHUNK ? np - p0 : SEEP_KICK_CHUNK;
+        for (int q = 0; q < m; q++) {
+            cc[q] = pp[p0 + q].c;
+            lam[q] = ri + rate[SEEP_SRC(pp[p0 + q].sf)]; /* lambda_ia = r_a + r_i */
         }
-        if (nt == 2) {
-            double ux = xi1 - sx * px1[src];
-            double uy = yi1 - sy * py1[src];
-            double f = cc / (1.0 + tau2 * lam);
-            d2 += f * ux;
-            d3 += f * uy;
+        kick_factors(m, tau, cc, lam, f0);
+        if (nt == 2) kick_factors(m, tau2, cc, lam, f1);
+        for (int q = 0; q < m; q++) {
+            const int fl = SEEP_FLIP(pp[p0 + q].sf);
+            const long src = SEEP_SRC(pp[p0 + q].sf);
+            const double sx = (fl & 1) ? -1.0 : 1.0, sy = (fl & 2) ? -1.0 : 1.0;
+            d0 += f0[q] * (xi0 - sx * px0[src]);
+            d1 += f0[q] * (yi0 - sy * py0[src]);
+            if (nt == 2) {
+                d2 += f1[q] * (xi1 - sx * px1[src]);
+                d3 += f1[q] * (yi1 - sy * py1[src]);
+            }
         }
     }
     out[0] = -tau * d0 / a->m;
