@@ -599,7 +599,7 @@ void coupling_seepage_coefficients(struct sim *s)
 
 /* f = c / (1 + tau lambda) of n pairs: plain arrays, vectorised (AVX2 clone picked at run time;
  * the same IEEE operations, so the same values as one pair at a time). */
-__attribute__((target_clones("avx2", "default")))
+SPH_SIMD_CLONES
 static void kick_factors(int n, double tau, const double *restrict cc, const double *restrict lam,
                          double *restrict f)
 {

@@ -23,7 +23,7 @@ int kernel_cubic_init(struct kernel_cubic *k, double h, int dim)
  * same IEEE operations as kernel_cubic_w_grad, so the same values).  It needs
  * -fno-trapping-math (python/scoursph/_build.py), which lets the compiler evaluate both kernel
  * pieces and select, as the source says. */
-__attribute__((target_clones("avx2", "default")))
+SPH_SIMD_CLONES
 void kernel_cubic_pairs(const struct kernel_cubic *k, int n, const double *restrict dx, const double *restrict dy,
                         double *restrict r2, double *restrict q, double *restrict fw, double *restrict w)
 {

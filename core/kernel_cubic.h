@@ -17,6 +17,14 @@
 
 #define KERNEL_CUBIC_PI 3.14159265358979323846
 
+/* The vectorised batch loops (kernel_cubic_pairs and the like) get an AVX2 clone, picked at run
+ * time, where GCC builds for x86-64 Linux (an ifunc); elsewhere they compile once, as plain C. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define SPH_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define SPH_SIMD_CLONES
+#endif
+
 struct kernel_cubic {
     double h, inv_h;
     double a_d;       /* normalisation a_d [m^-d] */

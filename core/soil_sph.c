@@ -191,7 +191,7 @@ static void soil_pair_first(const struct sim *s, const struct soil_ctx *c, const
 }
 
 /* Pi = num / den of the hits, in place in num: plain arrays, vectorised as kernel_cubic_pairs. */
-__attribute__((target_clones("avx2", "default")))
+SPH_SIMD_CLONES
 static void soil_av_divide(int nh, struct soil_hits *h)
 {
     double *restrict num = h->num;
