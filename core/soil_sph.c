@@ -222,7 +222,7 @@ static inline void row_of(const struct cell_grid *g, long k, int dy, long *b, lo
 /* The records of [b, e) (cell order) that soil record a interacts with: soil and no-slip wall
  * records within the support, r > 0, in order, picked without branches (the test costs no
  * mispredictions).  Coupled scenes read the view instead (only soil, wall and screen records,
- * in the same order; the records' own k in hit). */
+ * in the same order; the records' own numbers in h->k). */
 static int soil_select(const struct pair_data *pd, const struct seep_view *vw, const struct pair_data *a, long b,
                        long e, double supp2, struct soil_hits *h)
 {
