@@ -592,9 +592,6 @@ void coupling_seepage_coefficients(struct sim *s)
     }
 }
 
-/* Implicit drag of record k over tau (and tau2, nt = 2): dv of its slot into out[0..3].  With
- * u* = v*_self - v*_q for either phase, dv_self = -(tau / m_self) sum C u* / (1 + tau lambda).
- * Compiled for nt = 1 and 2; the self terms v + tau a are the same in every pair. */
 #define SEEP_KICK_CHUNK 64
 
 /* f = c / (1 + tau lambda) of n pairs: plain arrays, vectorised (AVX2 clone picked at run time;
@@ -606,6 +603,9 @@ static void kick_factors(int n, double tau, const double *restrict cc, const dou
     for (int p = 0; p < n; p++) f[p] = cc[p] / (1.0 + tau * lam[p]); /* backward Euler of the relative velocity */
 }
 
+/* Implicit drag of record k over tau (and tau2, nt = 2): dv of its slot into out[0..3].  With
+ * u* = v*_self - v*_q for either phase, dv_self = -(tau / m_self) sum C u* / (1 + tau lambda).
+ * Compiled for nt = 1 and 2; the self terms v + tau a are the same in every pair. */
 static inline __attribute__((always_inline)) void kick_one(const struct sim *s, const struct coupling_seepage *c,
                                                            long k, double tau, double tau2, double out[4],
                                                            const int nt)

@@ -20,7 +20,7 @@ int kernel_cubic_init(struct kernel_cubic *k, double h, int dim)
 
 /* A loop over plain arrays with a square root and a division per pair, which the compiler
  * vectorises (4 pairs per instruction with AVX2, picked at run time where the CPU has it; the
- * same IEEE operations as kernel_cubic_w_grad, so the same values).  It needs
+ * same IEEE operations as kernel_cubic_pair_fw and _pair_w, so the same values).  It needs
  * -fno-trapping-math (python/scoursph/_build.py), which lets the compiler evaluate both kernel
  * pieces and select, as the source says. */
 SPH_SIMD_CLONES

@@ -60,8 +60,8 @@ static inline double kernel_cubic_dwdr(const struct kernel_cubic *k, double q)
 }
 
 /* W(q) and dW/dr / r for 0 < q < 2 without branches (both pieces, then a select), for the
- * pair loops where the q < 1 test is unpredictable.  inv_r = 1 / r [m^-1].  The two halves
- * alone, for loops that need W only for some pairs (the same values). */
+ * pair loops where the q < 1 test is unpredictable; apart, for loops that need W only for some
+ * pairs.  inv_r = 1 / r [m^-1]. */
 static inline double kernel_cubic_pair_w(const struct kernel_cubic *k, double q)
 {
     double t = 2.0 - q;
@@ -74,13 +74,6 @@ static inline double kernel_cubic_pair_fw(const struct kernel_cubic *k, double q
     double t = 2.0 - q;
     double g_in = q * (-2.0 + 1.5 * q), g_out = -0.5 * t * t;
     return k->grad_c * (q < 1.0 ? g_in : g_out) * inv_r;
-}
-
-static inline void kernel_cubic_w_grad(const struct kernel_cubic *k, double q, double inv_r, double *w,
-                                       double *fw)
-{
-    *w = kernel_cubic_pair_w(k, q);
-    *fw = kernel_cubic_pair_fw(k, q, inv_r);
 }
 
 /* The same for n pairs x_ij = (dx, dy), r > 0: r^2, q = r/h, dW/dr / r and, where w is not
