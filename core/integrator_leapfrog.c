@@ -142,6 +142,7 @@ static int kick_and_check(struct sim *s, double half)
     const double *g = s->par.gravity, *lo = s->par.domain_lo;
     if (s->seep && half > 0.0) coupling_seepage_kick(s, s->vxh, s->vyh, half, 0.0);
     const double *dvx = coupling_seepage_dv(s, 0), *dvy = coupling_seepage_dv(s, 1);
+    if (half > 0.0 && s->n_soil > 0) soil_sph_kick_stress(s, half, 0); /* before the checks read it */
 #pragma omp parallel for schedule(static, 64) reduction(max : rho_err, v2max, a2max) \
     reduction(+ : nonfinite, ek, ep, ep_lo)
     for (long i = 0; i < n; i++) {
@@ -151,7 +152,6 @@ static int kick_and_check(struct sim *s, double half)
             s->vx[i] = s->vxh[i] + half * s->ax[i] + (dvx ? dvx[i] : 0.0);
             s->vy[i] = s->vyh[i] + half * s->ay[i] + (dvy ? dvy[i] : 0.0);
             if (cont) s->rho[i] = s->rhoh[i] + half * s->drho[i];
-            if (t == SPH_SOIL) soil_sph_kick_stress(s, i, half, 0);
         }
         if (t == SPH_SOIL && drive) soil_sph_drive(s, i);
         /* soil: finite state only (its density is not checked against rho0; driven
@@ -244,11 +244,9 @@ static int kick_drift(struct sim *s, double dt)
             s->rhoh[i] = s->rho[i] + half * s->drho[i];
             s->rho[i] = s->rhoh[i] + half * s->drho[i];
         }
-        if (t == SPH_SOIL) {
-            soil_sph_kick_stress(s, i, half, 1);
-            if (driven) soil_sph_drive(s, i);
-        }
+        if (driven) soil_sph_drive(s, i);
     }
+    if (s->n_soil > 0) soil_sph_kick_stress(s, half, 1);
     if (first_out >= 0) {
         long i = first_out;
         return sim_error(s, SPH_EUNSTABLE,

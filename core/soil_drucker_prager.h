@@ -111,42 +111,41 @@ double soil_dp_yield(const struct soil_dp *m, const double sigma[4]);
 double soil_dp_rate(const struct soil_dp *m, const double sigma[4], const double strain_rate[3],
                     double spin, double rate[4]);
 
-/* The two return corrections, each alone; they return 1 when they changed sigma, else 0
- * (inline: the leapfrog applies them three times per particle and step). */
+/* The two return corrections, each alone; they return 1 when they changed sigma, else 0.
+ * Inline and without branches (the unchanged case subtracts 0 or selects the old value, both
+ * exact), so the leapfrog's kick of all soil stresses vectorises (soil_sph_kick_stress). */
 static inline int soil_dp_tension_crack(const struct soil_dp *m, double sigma[4])
 {
-    double i1 = sigma[0] + sigma[1] + sigma[2], shift;
-    if (!(m->alpha_phi > 0.0)) return 0;                /* phi = 0: no apex, no cut-off */
-    if (!(-m->alpha_phi * i1 + m->k_c < 0.0)) return 0;
-    shift = (i1 - m->k_c / m->alpha_phi) / 3.0;
+    const double i1 = sigma[0] + sigma[1] + sigma[2];
+    /* phi = 0: no apex, no cut-off */
+    const int crack = (m->alpha_phi > 0.0) & (-m->alpha_phi * i1 + m->k_c < 0.0);
+    const double shift = crack ? (i1 - m->k_c / m->alpha_phi) / 3.0 : 0.0;
     sigma[0] -= shift;
     sigma[1] -= shift;
     sigma[2] -= shift;
-    return 1;
+    return crack;
 }
 
 static inline int soil_dp_scale_back(const struct soil_dp *m, double sigma[4])
 {
     double s[4], i1, q, r, mean;
     soil_dp_invariants(sigma, s, &i1, &q);
-    if (!(soil_dp_f(m, i1, q) > 0.0)) return 0;         /* inside or on the surface */
-    r = (-m->alpha_phi * i1 + m->k_c) / q;              /* q > 0 here: f > 0 needs it */
-    if (r < 0.0) r = 0.0;                               /* round-off just past the apex */
+    const int scale = soil_dp_f(m, i1, q) > 0.0;        /* else inside or on the surface */
+    r = (-m->alpha_phi * i1 + m->k_c) / q;              /* q > 0 where scale: f > 0 needs it */
+    r = r < 0.0 ? 0.0 : r;                              /* round-off just past the apex */
     mean = i1 / 3.0;
-    sigma[0] = r * s[0] + mean;
-    sigma[1] = r * s[1] + mean;
-    sigma[2] = r * s[2] + mean;
-    sigma[3] = r * s[3];
-    return 1;
+    sigma[0] = scale ? r * s[0] + mean : sigma[0];
+    sigma[1] = scale ? r * s[1] + mean : sigma[1];
+    sigma[2] = scale ? r * s[2] + mean : sigma[2];
+    sigma[3] = scale ? r * s[3] : sigma[3];
+    return scale;
 }
 
 /* Both corrections in order (cracking, then scaling); returns the soil_dp_applied mask. */
 static inline int soil_dp_return(const struct soil_dp *m, double sigma[4])
 {
-    int applied = 0;
-    if (soil_dp_tension_crack(m, sigma)) applied |= SOIL_DP_CRACKED;
-    if (soil_dp_scale_back(m, sigma)) applied |= SOIL_DP_SCALED;
-    return applied;
+    const int cracked = soil_dp_tension_crack(m, sigma);
+    return (cracked ? SOIL_DP_CRACKED : 0) | (soil_dp_scale_back(m, sigma) ? SOIL_DP_SCALED : 0);
 }
 
 /* One explicit step in place: sigma += dt dsigma/dt, then soil_dp_return.  dt [s]. */

@@ -323,37 +323,72 @@ int soil_sph_rates(struct sim *s)
     return 0;
 }
 
-static inline void stress_return(const struct sim *s, double *xx, double *yy, double *zz, double *xy)
+/* The arrays the stress kick reads and writes. */
+struct kick_arrays {
+    const int *type;
+    double *sxx, *syy, *szz, *sxy, *sxxh, *syyh, *szzh, *sxyh, *p, *exx, *eyy, *exy, *gmax;
+    const double *dsxx, *dsyy, *dszz, *dsxy, *dexx, *deyy, *dexy;
+};
+
+/* The stress kicks of one particle i, branch-free: a particle that is not soil keeps its
+ * values (p is the fluid's too).  First sigma^{n+1/2} = R(sigma^n + half dsigma) (kick_drift
+ * only), then sigma = R(sigma^{n+1/2} + half dsigma), the prediction sigma^{n+1} in kick_drift. */
+static inline void kick_stress_half(const struct soil_dp *m, const struct kick_arrays a, long i, double half)
 {
-    double sig[4] = { *xx, *yy, *zz, *xy };
-    soil_dp_return(&s->soil_m, sig);
-    *xx = sig[0];
-    *yy = sig[1];
-    *zz = sig[2];
-    *xy = sig[3];
+    const int soil = a.type[i] == SPH_SOIL;
+    double h[4] = { a.sxx[i] + half * a.dsxx[i], a.syy[i] + half * a.dsyy[i], a.szz[i] + half * a.dszz[i],
+                    a.sxy[i] + half * a.dsxy[i] };
+    soil_dp_return(m, h);
+    a.sxxh[i] = soil ? h[0] : a.sxxh[i];
+    a.syyh[i] = soil ? h[1] : a.syyh[i];
+    a.szzh[i] = soil ? h[2] : a.szzh[i];
+    a.sxyh[i] = soil ? h[3] : a.sxyh[i];
 }
 
-void soil_sph_kick_stress(struct sim *s, long i, double half, int to_half)
+static inline void kick_stress_full(const struct soil_dp *m, const struct kick_arrays a, long i, double half)
 {
-    if (to_half) { /* sigma^{n+1/2}, then the prediction sigma^{n+1} for the rate evaluation */
-        s->sxxh[i] = s->sxx[i] + half * s->dsxx[i];
-        s->syyh[i] = s->syy[i] + half * s->dsyy[i];
-        s->szzh[i] = s->szz[i] + half * s->dszz[i];
-        s->sxyh[i] = s->sxy[i] + half * s->dsxy[i];
-        stress_return(s, &s->sxxh[i], &s->syyh[i], &s->szzh[i], &s->sxyh[i]);
-    }
-    s->sxx[i] = s->sxxh[i] + half * s->dsxx[i];
-    s->syy[i] = s->syyh[i] + half * s->dsyy[i];
-    s->szz[i] = s->szzh[i] + half * s->dszz[i];
-    s->sxy[i] = s->sxyh[i] + half * s->dsxy[i];
-    stress_return(s, &s->sxx[i], &s->syy[i], &s->szz[i], &s->sxy[i]);
-    s->p[i] = -(s->sxx[i] + s->syy[i] + s->szz[i]) / 3.0; /* mean pressure, kept current */
+    const int soil = a.type[i] == SPH_SOIL;
+    double sg[4] = { a.sxxh[i] + half * a.dsxx[i], a.syyh[i] + half * a.dsyy[i], a.szzh[i] + half * a.dszz[i],
+                     a.sxyh[i] + half * a.dsxy[i] };
+    soil_dp_return(m, sg);
     /* accumulated strain: half a step at each kick (it feeds no rate) */
-    s->exx[i] += half * s->dexx[i];
-    s->eyy[i] += half * s->deyy[i];
-    s->exy[i] += half * s->dexy[i];
-    double e3[3] = { s->exx[i], s->eyy[i], s->exy[i] };
-    s->gamma_max[i] = soil_dp_max_shear_strain(e3);
+    const double e3[3] = { a.exx[i] + half * a.dexx[i], a.eyy[i] + half * a.deyy[i], a.exy[i] + half * a.dexy[i] };
+    a.sxx[i] = soil ? sg[0] : a.sxx[i];
+    a.syy[i] = soil ? sg[1] : a.syy[i];
+    a.szz[i] = soil ? sg[2] : a.szz[i];
+    a.sxy[i] = soil ? sg[3] : a.sxy[i];
+    a.p[i] = soil ? -(sg[0] + sg[1] + sg[2]) / 3.0 : a.p[i]; /* mean pressure, kept current */
+    a.exx[i] = soil ? e3[0] : a.exx[i];
+    a.eyy[i] = soil ? e3[1] : a.eyy[i];
+    a.exy[i] = soil ? e3[2] : a.exy[i];
+    a.gmax[i] = soil ? soil_dp_max_shear_strain(e3) : a.gmax[i];
+}
+
+/* The kicks over particles [b, e), vectorised (4 particles per AVX2 instruction) with the same
+ * IEEE operations per particle as a scalar loop.  omp simd: each i touches only its own entries. */
+SPH_SIMD_CLONES
+static void kick_stress_range(const struct sim *s, long b, long e, double half, int to_half)
+{
+    const struct kick_arrays a = { s->type, s->sxx, s->syy, s->szz, s->sxy, s->sxxh, s->syyh, s->szzh,
+                                   s->sxyh, s->p, s->exx, s->eyy, s->exy, s->gamma_max, s->dsxx, s->dsyy,
+                                   s->dszz, s->dsxy, s->dexx, s->deyy, s->dexy };
+    const struct soil_dp m = s->soil_m;
+    if (to_half) {
+#pragma omp simd
+        for (long i = b; i < e; i++) kick_stress_half(&m, a, i, half);
+    }
+#pragma omp simd
+    for (long i = b; i < e; i++) kick_stress_full(&m, a, i, half);
+}
+
+#define SOIL_KICK_CHUNK 256
+
+void soil_sph_kick_stress(struct sim *s, double half, int to_half)
+{
+    const long n = s->n;
+#pragma omp parallel for schedule(static)
+    for (long b = 0; b < n; b += SOIL_KICK_CHUNK)
+        kick_stress_range(s, b, n - b > SOIL_KICK_CHUNK ? b + SOIL_KICK_CHUNK : n, half, to_half);
 }
 
 void soil_sph_pressure(struct sim *s)

@@ -12,9 +12,10 @@ struct sim;
  * (needs the pair records of fluid_wcsph_pack and synced ghosts). */
 int soil_sph_rates(struct sim *s);
 
-/* Stress half step of particle i: to = from + half dsigma/dt, then the D-P return
- * corrections (tension cracking, scaling back). */
-void soil_sph_kick_stress(struct sim *s, long i, double half, int to_half);
+/* Stress half step of every soil particle: to = from + half dsigma/dt, then the D-P return
+ * corrections (tension cracking, scaling back); with to_half first sigma^{n+1/2} from sigma^n.
+ * Also the mean pressure, the accumulated strain and gamma_max.  One vectorised pass. */
+void soil_sph_kick_stress(struct sim *s, double half, int to_half);
 
 /* Pressure field of the soil particles for output: p = -I1/3 [Pa] (compression positive). */
 void soil_sph_pressure(struct sim *s);
