@@ -225,13 +225,6 @@ static inline int is_pair(int ta, int tb)
     return (ta == SPH_FLUID && tb == SPH_SOIL) || (ta == SPH_SOIL && tb == SPH_FLUID);
 }
 
-static inline void row_of(const struct cell_grid *g, long k, int dy, long *b, long *e)
-{
-    int cc = g->cell_of[g->list[k]];
-    int cy = cc / g->nx;
-    neighbour_cells_row(g, cc - cy * g->nx, cy, dy, b, e);
-}
-
 /* Porosity seen by water: n_a = 1 - (1 - nbar_a) chi_a, with nbar_a the Shepard mean of the
  * skeleton's porosity n_i = 1 - (1 - n0) rho_i / rho_s0 (exactly n0 in undisturbed soil, whatever
  * the water particle's place among the soil particles) and chi_a = min(1, S_a / (theta (1 - B_a)))
@@ -293,7 +286,7 @@ static int fill_record(struct sim *s, const struct kernel_cubic *kc, long k, str
     long m0 = b->n;
     long rb[3], re[3];
     int hit[SEEP_HIT_CHUNK];
-    for (int dy = -1; dy <= 1; dy++) row_of(&s->grid, k, dy, &rb[dy + 1], &re[dy + 1]);
+    neighbour_cells_rows_of(&s->grid, k, rb, re);
     for (int r = 0; r < 3; r++) {
         const long r0 = vs->pre[rb[r]], r1 = vs->pre[re[r]];
         if (buf_room(b, r1 - r0)) return -1;

@@ -98,14 +98,6 @@ int fluid_wcsph_pack(struct sim *s)
     return 0;
 }
 
-/* Range of pair records in row dy around the cell of record k. */
-static inline void row_of(const struct cell_grid *g, long k, int dy, long *b, long *e)
-{
-    int c = g->cell_of[g->list[k]];
-    int cy = c / g->nx;
-    neighbour_cells_row(g, c - cy * g->nx, cy, dy, b, e);
-}
-
 /* Pressure of the wall record kw from the fluid around it (REF5 Eq. 27, 28). */
 static inline __attribute__((always_inline)) void wall_pressure_one(struct sim *s, const struct kernel_cubic *k,
                                                                     long kw, const struct seep_view *vw)
@@ -114,9 +106,10 @@ static inline __attribute__((always_inline)) void wall_pressure_one(struct sim *
     const double xi = pd[kw].x, yi = pd[kw].y, supp2 = s->support * s->support;
     const double gx = s->par.gravity[0], gy = s->par.gravity[1];
     double sw = 0.0, spw = 0.0, srw = 0.0;
-    for (int dy = -1; dy <= 1; dy++) {
-        long b, e;
-        row_of(&s->grid, kw, dy, &b, &e);
+    long rb[3], re[3];
+    neighbour_cells_rows_of(&s->grid, kw, rb, re);
+    for (int r = 0; r < 3; r++) {
+        long b = rb[r], e = re[r];
         if (vw) { /* coupled: the water records of the row, in the same order */
             b = vw->pre[b];
             e = vw->pre[e];
@@ -167,9 +160,10 @@ static double density_one(const struct sim *s, const struct kernel_cubic *k, lon
     const struct pair_data *pd = s->pd;
     const double xi = pd[ki].x, yi = pd[ki].y, supp2 = s->support * s->support;
     double num = 0.0;
-    for (int dy = -1; dy <= 1; dy++) {
-        long b, e;
-        row_of(&s->grid, ki, dy, &b, &e);
+    long rb[3], re[3];
+    neighbour_cells_rows_of(&s->grid, ki, rb, re);
+    for (int r = 0; r < 3; r++) {
+        long b = rb[r], e = re[r];
         for (long kk = b; kk < e; kk++) {
             const struct pair_data *q = &pd[kk];
             double ddx = xi - q->x, ddy = yi - q->y, r2 = ddx * ddx + ddy * ddy;
@@ -317,9 +311,10 @@ static inline __attribute__((always_inline)) void rates_one(struct sim *s, const
     const struct seep_vrec *vr = (fl & RATE_VIEW) ? c->vrec : NULL; /* NULL at compile time without */
     struct rate_acc acc = { 0, 0, 0, 0, 0 };
     struct fluid_hits h;
-    for (int dy = -1; dy <= 1; dy++) {
-        long b0, e;
-        row_of(&s->grid, ki, dy, &b0, &e);
+    long rb[3], re[3];
+    neighbour_cells_rows_of(&s->grid, ki, rb, re);
+    for (int r = 0; r < 3; r++) {
+        long b0 = rb[r], e = re[r];
         if (vr) { /* coupled: only water and wall records, the same ones in the same order */
             b0 = c->vpre[b0];
             e = c->vpre[e];

@@ -42,4 +42,13 @@ static inline void neighbour_cells_row(const struct cell_grid *g, int cx, int cy
     *e = g->start[(long)r * g->nx + c1 + 1];
 }
 
+/* The ranges [b[r], e[r]) of `list` holding the three rows of cells (r = 0, 1, 2 for dy = -1,
+ * 0, 1) around the cell of the particle in list slot k (a pair record's number). */
+static inline void neighbour_cells_rows_of(const struct cell_grid *g, long k, long b[3], long e[3])
+{
+    int cc = g->cell_of[g->list[k]];
+    int cy = cc / g->nx;
+    for (int dy = -1; dy <= 1; dy++) neighbour_cells_row(g, cc - cy * g->nx, cy, dy, &b[dy + 1], &e[dy + 1]);
+}
+
 #endif

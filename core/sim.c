@@ -165,6 +165,9 @@ void sph_destroy(struct sim *s)
     neighbour_cells_free(&s->grid);
     free(s->pd);
     free(s->spd);
+    free(s->spx);
+    free(s->spy);
+    free(s->spsel);
     free(s);
 }
 

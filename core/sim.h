@@ -102,6 +102,8 @@ struct sim {
     struct pair_data *pd;    /* pair records in cell order (fluid_wcsph_pack) */
     long pd_cap;
     struct soil_pair_data *spd; /* soil records in the same order (par.soil only) */
+    double *spx, *spy;          /* positions of all records, same order (the soil loop's search) */
+    int *spsel;                 /* 1: a soil or wall record, which soil particles interact with */
     long spd_cap;
 
     /* time */

@@ -96,15 +96,22 @@ static void artificial_stress_all(struct sim *s, double eps)
 /* Accumulated sums of one soil particle. */
 struct soil_acc { double ax, ay, drho, lxx, lxy, lyx, lyy; };
 
-/* Soil pair records in cell order (one per pair record; only soil ones are filled). */
+/* Soil pair records in cell order (one per pair record; only soil ones are filled), and the
+ * positions and selection flags of all records for soil_select. */
 static int soil_pack(struct sim *s, int with_as)
 {
     const long nall = s->n + s->n_ghost;
     if (nall > s->spd_cap) {
         long cap = nall + nall / 4 + 64;
         free(s->spd);
+        free(s->spx);
+        free(s->spy);
+        free(s->spsel);
         s->spd = malloc((size_t)cap * sizeof *s->spd);
-        if (!s->spd) {
+        s->spx = malloc((size_t)cap * sizeof *s->spx);
+        s->spy = malloc((size_t)cap * sizeof *s->spy);
+        s->spsel = malloc((size_t)cap * sizeof *s->spsel);
+        if (!s->spd || !s->spx || !s->spy || !s->spsel) {
             s->spd_cap = 0;
             return sim_error(s, SPH_ENOMEM, "soil_sph_rates: out of memory for %ld soil records", cap);
         }
@@ -113,6 +120,9 @@ static int soil_pack(struct sim *s, int with_as)
 #pragma omp parallel for schedule(static, 64)
     for (long k = 0; k < nall; k++) {
         const struct pair_data *d = &s->pd[k];
+        s->spx[k] = d->x;
+        s->spy[k] = d->y;
+        s->spsel[k] = d->type == SPH_SOIL || d->type == SPH_WALL;
         if (d->type != SPH_SOIL) continue;
         long j = d->idx;
         struct soil_pair_data *o = &s->spd[k];
@@ -137,6 +147,7 @@ static int soil_pack(struct sim *s, int with_as)
  * artificial viscosity's numerator and denominator, then Pi itself. */
 struct soil_hits {
     long k[SOIL_HIT_CHUNK];
+    int ok[SOIL_HIT_CHUNK]; /* soil_select's flags of a run of candidates */
     double dx[SOIL_HIT_CHUNK], dy[SOIL_HIT_CHUNK], r2[SOIL_HIT_CHUNK], q[SOIL_HIT_CHUNK], fw[SOIL_HIT_CHUNK];
     double txx[SOIL_HIT_CHUNK], tyy[SOIL_HIT_CHUNK], txy[SOIL_HIT_CHUNK], num[SOIL_HIT_CHUNK], den[SOIL_HIT_CHUNK];
 };
@@ -212,21 +223,27 @@ static inline void soil_pair_force(const struct sim *s, const struct pair_data *
     if (q->type == SPH_WALL && s->body) rigid_body_contact_add(s, a->idx, q->idx, fx, fy);
 }
 
-static inline void row_of(const struct cell_grid *g, long k, int dy, long *b, long *e)
+/* Which candidates of [b, e) (n = e - b <= SOIL_HIT_CHUNK) are within the support, r > 0 and
+ * selected (sel): one flag each in ok, from plain arrays, so it vectorises. */
+SPH_SIMD_CLONES
+static void soil_near(const double *restrict px, const double *restrict py, const int *restrict sel, double ax,
+                      double ay, double supp2, long n, int *restrict ok)
 {
-    int cc = g->cell_of[g->list[k]];
-    int cy = cc / g->nx;
-    neighbour_cells_row(g, cc - cy * g->nx, cy, dy, b, e);
+    for (long v = 0; v < n; v++) {
+        const double ddx = ax - px[v], ddy = ay - py[v], r2 = ddx * ddx + ddy * ddy;
+        ok[v] = !(r2 >= supp2) & !(r2 <= 0.0) & (sel[v] != 0);
+    }
 }
 
-/* The records of [b, e) (cell order) that soil record a interacts with: soil and no-slip wall
- * records within the support, r > 0, in order, picked without branches (the test costs no
- * mispredictions).  Coupled scenes read the view instead (only soil, wall and screen records,
- * in the same order; the records' own numbers in h->k). */
-static int soil_select(const struct pair_data *pd, const struct seep_view *vw, const struct pair_data *a, long b,
-                       long e, double supp2, struct soil_hits *h)
+/* The records of [b, e) (cell order) that soil record a interacts with, appended to the nh hits
+ * of h (returns the new count): soil and no-slip wall records within the support, r > 0, in
+ * order.  The flags come from a vectorised pass over the records' positions (s->spx, spy), the
+ * hits are then picked without branches, and only they get x_ij.  Coupled scenes read the view
+ * instead (only soil, wall and screen records, in the same order; the records' own numbers in
+ * h->k).  e - b <= SOIL_HIT_CHUNK - nh. */
+static int soil_select(const struct sim *s, const struct seep_view *vw, const struct pair_data *a, long b,
+                       long e, double supp2, struct soil_hits *h, int nh)
 {
-    int nh = 0;
     if (vw) {
         const struct seep_vrec *vr = vw->rec;
         for (long v = b; v < e; v++) {
@@ -238,18 +255,35 @@ static int soil_select(const struct pair_data *pd, const struct seep_view *vw, c
         }
         return nh;
     }
-    for (long kk = b; kk < e; kk++) {
-        const struct pair_data *q = &pd[kk];
-        double ddx = a->x - q->x, ddy = a->y - q->y, r2 = ddx * ddx + ddy * ddy;
-        h->k[nh] = kk;
-        h->dx[nh] = ddx;
-        h->dy[nh] = ddy;
-        nh += !(r2 >= supp2) & !(r2 <= 0.0) & ((q->type == SPH_SOIL) | (q->type == SPH_WALL));
+    int *ok = h->ok;
+    soil_near(s->spx + b, s->spy + b, s->spsel + b, a->x, a->y, supp2, e - b, ok);
+    const int n0 = nh;
+    for (long v = 0; v < e - b; v++) {
+        h->k[nh] = b + v;
+        nh += ok[v];
+    }
+    for (int hh = n0; hh < nh; hh++) {
+        h->dx[hh] = a->x - s->spx[h->k[hh]];
+        h->dy[hh] = a->y - s->spy[h->k[hh]];
     }
     return nh;
 }
 
-/* Gather over the neighbours of soil record ki (fixed cell order), then the rates. */
+/* The pair terms of the nh hits of soil record a, in their order. */
+static void soil_hits_sum(const struct sim *s, const struct soil_ctx *c, const struct pair_data *a,
+                          const struct soil_pair_data *si, struct soil_hits *h, int nh, struct soil_acc *acc)
+{
+    struct soil_acc l = *acc; /* a local copy: its sums stay in registers (h cannot alias it) */
+    kernel_cubic_pairs(&c->k, nh, h->dx, h->dy, h->r2, h->q, h->fw, NULL);
+    for (int hh = 0; hh < nh; hh++) soil_pair_first(s, c, a, si, h, hh, &l);
+    soil_av_divide(nh, h);
+    for (int hh = 0; hh < nh; hh++) soil_pair_force(s, a, h, hh, &l);
+    *acc = l;
+}
+
+/* Gather over the neighbours of soil record ki (fixed cell order), then the rates.  The hits of
+ * the three rows of cells go into one batch (summed whenever it would overflow), so the
+ * vectorised passes see all of them at once; each sum still runs in the neighbours' order. */
 static void soil_rates_one(struct sim *s, const struct soil_ctx *c, long ki, struct soil_hits *h)
 {
     const struct pair_data *pd = s->pd, *a = &pd[ki];
@@ -258,22 +292,26 @@ static void soil_rates_one(struct sim *s, const struct soil_ctx *c, long ki, str
     struct soil_acc acc = { 0, 0, 0, 0, 0, 0, 0 };
     if (s->body) rigid_body_contact_clear(s, i); /* contact with rigid bodies, rigid_body.c */
     const struct seep_view *vw = c->view;
-    for (int dy = -1; dy <= 1; dy++) {
-        long b, e;
-        row_of(&s->grid, ki, dy, &b, &e);
+    int nh = 0;
+    long rb[3], re[3];
+    neighbour_cells_rows_of(&s->grid, ki, rb, re);
+    for (int r = 0; r < 3; r++) {
+        long b = rb[r], e = re[r];
         if (vw) {
             b = vw->pre[b];
             e = vw->pre[e];
         }
-        for (long cb = b; cb < e; cb += SOIL_HIT_CHUNK) {
-            const long ce = e - cb > SOIL_HIT_CHUNK ? cb + SOIL_HIT_CHUNK : e;
-            const int nh = soil_select(pd, vw, a, cb, ce, c->supp2, h);
-            kernel_cubic_pairs(&c->k, nh, h->dx, h->dy, h->r2, h->q, h->fw, NULL);
-            for (int hh = 0; hh < nh; hh++) soil_pair_first(s, c, a, si, h, hh, &acc);
-            soil_av_divide(nh, h);
-            for (int hh = 0; hh < nh; hh++) soil_pair_force(s, a, h, hh, &acc);
+        for (long cb = b; cb < e;) {
+            if (nh > SOIL_HIT_CHUNK - SOIL_HIT_CHUNK / 4) { /* little room left: sum the batch */
+                soil_hits_sum(s, c, a, si, h, nh, &acc);
+                nh = 0;
+            }
+            const long room = SOIL_HIT_CHUNK - nh, ce = e - cb > room ? cb + room : e;
+            nh = soil_select(s, vw, a, cb, ce, c->supp2, h, nh);
+            cb = ce;
         }
     }
+    if (nh) soil_hits_sum(s, c, a, si, h, nh, &acc);
     s->ax[i] = acc.ax + c->gx;
     s->ay[i] = acc.ay + c->gy;
     s->drho[i] = acc.drho;
