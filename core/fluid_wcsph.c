@@ -265,22 +265,22 @@ static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, con
 
 #define HIT_CHUNK 256
 
-/* The hits of one fluid record in a run of candidates, in order: offsets in the run, x_ij and
- * the kernel values of kernel_cubic_pairs. */
+/* The hits of one fluid record, in order: their record numbers, x_ij and the kernel values of
+ * kernel_cubic_pairs. */
 struct fluid_hits {
-    int off[HIT_CHUNK];
+    long k[HIT_CHUNK];
     double dx[HIT_CHUNK], dy[HIT_CHUNK], r2[HIT_CHUNK], q[HIT_CHUNK], fw[HIT_CHUNK], w[HIT_CHUNK];
 };
 
 /* Records of [b, e) within the kernel support of (xi, yi), excluding r = 0 (the particle
- * itself), written without branches so the support test costs no mispredictions. */
+ * itself), appended to the nh hits of h (returns the new count), written without branches so
+ * the support test costs no mispredictions.  e - b <= HIT_CHUNK - nh. */
 static inline int gather_hits(const struct pair_data *pd, long b, long e, double xi, double yi, double supp2,
-                              struct fluid_hits *h)
+                              struct fluid_hits *h, int nh)
 {
-    int nh = 0;
     for (long kk = b; kk < e; kk++) {
         double ddx = xi - pd[kk].x, ddy = yi - pd[kk].y, r2 = ddx * ddx + ddy * ddy;
-        h->off[nh] = (int)(kk - b);
+        h->k[nh] = kk;
         h->dx[nh] = ddx;
         h->dy[nh] = ddy;
         nh += (r2 < supp2) & (r2 > 0.0);
@@ -288,14 +288,13 @@ static inline int gather_hits(const struct pair_data *pd, long b, long e, double
     return nh;
 }
 
-/* The same over the view records [b, e) (positions copied in record order). */
+/* The same over the view records [b, e) (positions copied in record order; their numbers). */
 static inline int gather_hits_view(const struct seep_vrec *vr, long b, long e, double xi, double yi, double supp2,
-                                   struct fluid_hits *h)
+                                   struct fluid_hits *h, int nh)
 {
-    int nh = 0;
     for (long kk = b; kk < e; kk++) {
         double ddx = xi - vr[kk].x, ddy = yi - vr[kk].y, r2 = ddx * ddx + ddy * ddy;
-        h->off[nh] = (int)(kk - b);
+        h->k[nh] = vr[kk].k;
         h->dx[nh] = ddx;
         h->dy[nh] = ddy;
         nh += (r2 < supp2) & (r2 > 0.0);
@@ -303,6 +302,24 @@ static inline int gather_hits_view(const struct seep_vrec *vr, long b, long e, d
     return nh;
 }
 
+/* The pair terms of the nh hits of fluid record a, in their order. */
+static inline __attribute__((always_inline)) void fluid_hits_sum(struct sim *s, const struct rate_ctx *c,
+                                                                 const struct pair_data *a, struct fluid_hits *h,
+                                                                 int nh, struct rate_acc *acc, const int fl)
+{
+    kernel_cubic_pairs(&c->k, nh, h->dx, h->dy, h->r2, h->q, h->fw, (fl & RATE_XSPH) ? h->w : NULL);
+    for (int hh = 0; hh < nh; hh++) {
+        const struct pair_data *q = &s->pd[h->k[hh]];
+        const double ddx = h->dx[hh], ddy = h->dy[hh], r2 = h->r2[hh];
+        if (q->type == SPH_WALL_REPULSIVE) repulsive_pair(c, ddx, ddy, r2, &acc->ax, &acc->ay);
+        else if (q->type <= SPH_WALL) /* not soil, screens */
+            fluid_pair(s, c, a, q, ddx, ddy, r2, h->fw[hh], (fl & RATE_XSPH) ? h->w[hh] : 0.0, acc, fl);
+    }
+}
+
+/* Gather over the neighbours of fluid record ki (fixed cell order).  The hits of the three rows
+ * of cells go into one batch (summed whenever it would overflow), so kernel_cubic_pairs sees all
+ * of them at once; each sum still runs in the neighbours' order. */
 static inline __attribute__((always_inline)) void rates_one(struct sim *s, const struct rate_ctx *c, long ki,
                                                             const int fl)
 {
@@ -312,26 +329,26 @@ static inline __attribute__((always_inline)) void rates_one(struct sim *s, const
     struct rate_acc acc = { 0, 0, 0, 0, 0 };
     struct fluid_hits h;
     long rb[3], re[3];
+    int nh = 0;
     neighbour_cells_rows_of(&s->grid, ki, rb, re);
     for (int r = 0; r < 3; r++) {
-        long b0 = rb[r], e = re[r];
+        long b = rb[r], e = re[r];
         if (vr) { /* coupled: only water and wall records, the same ones in the same order */
-            b0 = c->vpre[b0];
+            b = c->vpre[b];
             e = c->vpre[e];
         }
-        for (long b = b0; b < e; b += HIT_CHUNK) {
-            long ee = e - b > HIT_CHUNK ? b + HIT_CHUNK : e;
-            int nh = vr ? gather_hits_view(vr, b, ee, xi, yi, c->supp2, &h) : gather_hits(pd, b, ee, xi, yi, c->supp2, &h);
-            kernel_cubic_pairs(&c->k, nh, h.dx, h.dy, h.r2, h.q, h.fw, (fl & RATE_XSPH) ? h.w : NULL);
-            for (int hh = 0; hh < nh; hh++) {
-                const struct pair_data *q = &pd[vr ? vr[b + h.off[hh]].k : b + h.off[hh]];
-                const double ddx = h.dx[hh], ddy = h.dy[hh], r2 = h.r2[hh];
-                if (q->type == SPH_WALL_REPULSIVE) repulsive_pair(c, ddx, ddy, r2, &acc.ax, &acc.ay);
-                else if (q->type <= SPH_WALL) /* not soil, screens */
-                    fluid_pair(s, c, a, q, ddx, ddy, r2, h.fw[hh], (fl & RATE_XSPH) ? h.w[hh] : 0.0, &acc, fl);
+        while (b < e) {
+            if (nh > HIT_CHUNK - HIT_CHUNK / 4) { /* little room left: sum the batch */
+                fluid_hits_sum(s, c, a, &h, nh, &acc, fl);
+                nh = 0;
             }
+            const long room = HIT_CHUNK - nh, ee = e - b > room ? b + room : e;
+            nh = vr ? gather_hits_view(vr, b, ee, xi, yi, c->supp2, &h, nh)
+                    : gather_hits(pd, b, ee, xi, yi, c->supp2, &h, nh);
+            b = ee;
         }
     }
+    if (nh) fluid_hits_sum(s, c, a, &h, nh, &acc, fl);
     long i = a->idx;
     s->ax[i] = acc.ax + c->gx;
     s->ay[i] = acc.ay + c->gy;

@@ -140,50 +140,51 @@ static int soil_pack(struct sim *s, int with_as)
     return 0;
 }
 
-#define SOIL_HIT_CHUNK 256
+#define SOIL_HIT_CHUNK 128
 
-/* The neighbours of one soil record in a run of candidates, in order: their record numbers,
- * x_ij, r^2, q = r/h, dW/dr / r, and of the pair terms the stress sum t (xx, yy, xy) and the
- * artificial viscosity's numerator and denominator, then Pi itself. */
+/* The neighbours of one soil record, in order: their record numbers, x_ij, r^2, q = r/h,
+ * dW/dr / r (kernel_cubic_pairs); what soil_hit_gather reads of each neighbour (v_j - v_i,
+ * V_j = m_j/rho_j, m_j, the stress sum t of the momentum equation, 2 rho_bar); then the pair
+ * terms of soil_pair_terms: the velocity-gradient and continuity terms and the force. */
 struct soil_hits {
     long k[SOIL_HIT_CHUNK];
     int ok[SOIL_HIT_CHUNK]; /* soil_select's flags of a run of candidates */
     double dx[SOIL_HIT_CHUNK], dy[SOIL_HIT_CHUNK], r2[SOIL_HIT_CHUNK], q[SOIL_HIT_CHUNK], fw[SOIL_HIT_CHUNK];
-    double txx[SOIL_HIT_CHUNK], tyy[SOIL_HIT_CHUNK], txy[SOIL_HIT_CHUNK], num[SOIL_HIT_CHUNK], den[SOIL_HIT_CHUNK];
+    double vjix[SOIL_HIT_CHUNK], vjiy[SOIL_HIT_CHUNK], volj[SOIL_HIT_CHUNK], mj[SOIL_HIT_CHUNK];
+    double txx[SOIL_HIT_CHUNK], tyy[SOIL_HIT_CHUNK], txy[SOIL_HIT_CHUNK], rsum[SOIL_HIT_CHUNK];
+    double lxx[SOIL_HIT_CHUNK], lxy[SOIL_HIT_CHUNK], lyx[SOIL_HIT_CHUNK], lyy[SOIL_HIT_CHUNK];
+    double drho[SOIL_HIT_CHUNK], fx[SOIL_HIT_CHUNK], fy[SOIL_HIT_CHUNK];
 };
 
-/* Pair terms of soil record a with the neighbour q of hit hh (soil or no-slip wall), first
- * part: the velocity gradient and continuity sums, the stress sum of the momentum equation and
- * the two halves of Pi (the division is soil_av_divide's, vectorised). */
-static void soil_pair_first(const struct sim *s, const struct soil_ctx *c, const struct pair_data *a,
-                            const struct soil_pair_data *si, struct soil_hits *h, int hh, struct soil_acc *acc)
+/* What soil record a needs of the neighbour of hit hh (soil, or a no-slip dummy wall that
+ * takes a's stress and density and the extrapolated velocity), into the hit's arrays; the
+ * artificial stress (a pow) only where either side has R. */
+static inline void soil_hit_gather(const struct sim *s, const struct soil_ctx *c, const struct pair_data *a,
+                                   const struct soil_pair_data *si, struct soil_hits *h, int hh)
 {
     const struct pair_data *q = &s->pd[h->k[hh]];
-    const double dx = h->dx[hh], dy = h->dy[hh], fw = h->fw[hh];
-    const double gwx = fw * dx, gwy = fw * dy; /* grad_i W_ij */
     const struct soil_pair_data *sj = &s->spd[h->k[hh]];
-    double vjx = q->vx, vjy = q->vy, volj;
+    double vjx = q->vx, vjy = q->vy, volj, rhoj;
     if (q->type == SPH_WALL) { /* dummy wall: the soil particle's stress, extrapolated velocity */
         long j = q->idx;
-        double da = dx * s->wall_nx[j] + dy * s->wall_ny[j] - s->wall_d[j];
+        double da = h->dx[hh] * s->wall_nx[j] + h->dy[hh] * s->wall_ny[j] - s->wall_d[j];
         double beta = da > 0.0 ? 1.0 + s->wall_d[j] / da : c->beta_max; /* Eq. 38, REF1 */
         beta = beta < c->beta_max ? beta : c->beta_max;
         vjx = a->vx - beta * (a->vx - q->vx);
         vjy = a->vy - beta * (a->vy - q->vy);
         sj = si;
         volj = q->m / a->rho;  /* the wall takes the soil particle's density */
+        rhoj = a->rho;
     } else {
         volj = sj->vol;
+        rhoj = q->rho;
     }
-    const double mj = q->m;
-    const double vjix = vjx - a->vx, vjiy = vjy - a->vy; /* v_j - v_i */
-    acc->lxx += volj * vjix * gwx;
-    acc->lxy += volj * vjix * gwy;
-    acc->lyx += volj * vjiy * gwx;
-    acc->lyy += volj * vjiy * gwy;
-    acc->drho -= mj * (vjix * gwx + vjiy * gwy);
+    h->vjix[hh] = vjx - a->vx; /* v_j - v_i */
+    h->vjiy[hh] = vjy - a->vy;
+    h->volj[hh] = volj;
+    h->mj[hh] = q->m;
     double txx = si->sxx + sj->sxx, tyy = si->syy + sj->syy, txy = si->sxy + sj->sxy;
-    if (si->has_r || sj->has_r) { /* REF3 Eq. 4.5; f^n (a pow) only where either side has R */
+    if (si->has_r || sj->has_r) { /* REF3 Eq. 4.5 */
         double fn = pow(kernel_cubic_pair_w(&c->k, h->q[hh]) * c->inv_wdx, c->as_n);
         txx += fn * (si->rxx + sj->rxx);
         tyy += fn * (si->ryy + sj->ryy);
@@ -192,35 +193,34 @@ static void soil_pair_first(const struct sim *s, const struct soil_ctx *c, const
     h->txx[hh] = txx;
     h->tyy[hh] = tyy;
     h->txy[hh] = txy;
-    const double vdotr = -(vjix * dx + vjiy * dy); /* v_ij . x_ij */
-    /* Monaghan AV, REF2 Eq. 4.1, branch-free: zero for receding pairs; one division:
-     * Pi = (-alpha c phi + beta phi^2) / rho_bar, phi = h v.x / D, D = r^2 + eta^2 */
-    const double hv = c->l_av * (vdotr < 0.0 ? vdotr : 0.0), d2 = h->r2[hh] + c->eta2;
-    const double rsum = a->rho + (q->type == SPH_WALL ? a->rho : q->rho); /* 2 rho_bar */
-    h->num[hh] = 2.0 * hv * (c->beta_av * hv - c->alpha_c * d2);
-    h->den[hh] = d2 * d2 * rsum;
+    h->rsum[hh] = a->rho + rhoj; /* 2 rho_bar */
 }
 
-/* Pi = num / den of the hits, in place in num: plain arrays, vectorised as kernel_cubic_pairs. */
+/* The pair terms of the hits from the gathered values, on plain arrays, so it vectorises (4
+ * hits per AVX2 instruction): the velocity-gradient and continuity terms, Monaghan's Pi
+ * (REF2 Eq. 4.1, zero for receding pairs, one division: Pi = (-alpha c phi + beta phi^2) /
+ * rho_bar, phi = l v.x / D, D = r^2 + eta^2) and the momentum term. */
 SPH_SIMD_CLONES
-static void soil_av_divide(int nh, struct soil_hits *h)
+static void soil_pair_terms(const struct soil_ctx *c, int nh, struct soil_hits *h)
 {
-    double *restrict num = h->num;
-    const double *restrict den = h->den;
-    for (int hh = 0; hh < nh; hh++) num[hh] = num[hh] / den[hh];
-}
-
-/* Second part: the momentum pair term with Pi, and the contact force of a rigid body's wall. */
-static inline void soil_pair_force(const struct sim *s, const struct pair_data *a, const struct soil_hits *h,
-                                   int hh, struct soil_acc *acc)
-{
-    const struct pair_data *q = &s->pd[h->k[hh]];
-    const double fw = h->fw[hh], gwx = fw * h->dx[hh], gwy = fw * h->dy[hh], pi = h->num[hh], mj = q->m;
-    const double txx = h->txx[hh] - pi, tyy = h->tyy[hh] - pi, txy = h->txy[hh];
-    const double fx = mj * (txx * gwx + txy * gwy), fy = mj * (txy * gwx + tyy * gwy);
-    acc->ax += fx;
-    acc->ay += fy;
-    if (q->type == SPH_WALL && s->body) rigid_body_contact_add(s, a->idx, q->idx, fx, fy);
+    const double l_av = c->l_av, eta2 = c->eta2, beta_av = c->beta_av, alpha_c = c->alpha_c;
+#pragma omp simd
+    for (int hh = 0; hh < nh; hh++) {
+        const double dx = h->dx[hh], dy = h->dy[hh], fw = h->fw[hh];
+        const double gwx = fw * dx, gwy = fw * dy; /* grad_i W_ij */
+        const double vjix = h->vjix[hh], vjiy = h->vjiy[hh], volj = h->volj[hh], mj = h->mj[hh];
+        h->lxx[hh] = volj * vjix * gwx;
+        h->lxy[hh] = volj * vjix * gwy;
+        h->lyx[hh] = volj * vjiy * gwx;
+        h->lyy[hh] = volj * vjiy * gwy;
+        h->drho[hh] = mj * (vjix * gwx + vjiy * gwy);
+        const double vdotr = -(vjix * dx + vjiy * dy); /* v_ij . x_ij */
+        const double hv = l_av * (vdotr < 0.0 ? vdotr : 0.0), d2 = h->r2[hh] + eta2;
+        const double pi = 2.0 * hv * (beta_av * hv - alpha_c * d2) / (d2 * d2 * h->rsum[hh]);
+        const double txx = h->txx[hh] - pi, tyy = h->tyy[hh] - pi, txy = h->txy[hh];
+        h->fx[hh] = mj * (txx * gwx + txy * gwy);
+        h->fy[hh] = mj * (txy * gwx + tyy * gwy);
+    }
 }
 
 /* Which candidates of [b, e) (n = e - b <= SOIL_HIT_CHUNK) are within the support, r > 0 and
@@ -269,16 +269,30 @@ static int soil_select(const struct sim *s, const struct seep_view *vw, const st
     return nh;
 }
 
-/* The pair terms of the nh hits of soil record a, in their order. */
+/* The pair terms of the nh hits of soil record a, summed in their order (in a local copy, so
+ * the sums stay in registers: h cannot alias it), and the contact force of a rigid body's wall. */
 static void soil_hits_sum(const struct sim *s, const struct soil_ctx *c, const struct pair_data *a,
                           const struct soil_pair_data *si, struct soil_hits *h, int nh, struct soil_acc *acc)
 {
-    struct soil_acc l = *acc; /* a local copy: its sums stay in registers (h cannot alias it) */
     kernel_cubic_pairs(&c->k, nh, h->dx, h->dy, h->r2, h->q, h->fw, NULL);
-    for (int hh = 0; hh < nh; hh++) soil_pair_first(s, c, a, si, h, hh, &l);
-    soil_av_divide(nh, h);
-    for (int hh = 0; hh < nh; hh++) soil_pair_force(s, a, h, hh, &l);
+    for (int hh = 0; hh < nh; hh++) soil_hit_gather(s, c, a, si, h, hh);
+    soil_pair_terms(c, nh, h);
+    struct soil_acc l = *acc;
+    for (int hh = 0; hh < nh; hh++) {
+        l.lxx += h->lxx[hh];
+        l.lxy += h->lxy[hh];
+        l.lyx += h->lyx[hh];
+        l.lyy += h->lyy[hh];
+        l.drho -= h->drho[hh];
+        l.ax += h->fx[hh];
+        l.ay += h->fy[hh];
+    }
     *acc = l;
+    if (s->body) /* contact with rigid bodies, rigid_body.c */
+        for (int hh = 0; hh < nh; hh++) {
+            const struct pair_data *q = &s->pd[h->k[hh]];
+            if (q->type == SPH_WALL) rigid_body_contact_add(s, a->idx, q->idx, h->fx[hh], h->fy[hh]);
+        }
 }
 
 /* Gather over the neighbours of soil record ki (fixed cell order), then the rates.  The hits of
