@@ -225,56 +225,25 @@ enum { RATE_CONT = 1, RATE_AV = 2, RATE_VISC = 4, RATE_XSPH = 8, RATE_VIEW = 16 
 /* Accumulated rates of one particle. */
 struct rate_acc { double ax, ay, drho, xsx, xsy; };
 
-/* Pair terms between fluid record a and neighbour record q (fluid or dummy wall), with r^2,
- * dW/dr / r and W (kernel_cubic_pairs; W only with XSPH). */
-static inline void fluid_pair(const struct sim *s, const struct rate_ctx *c, const struct pair_data *a,
-                              const struct pair_data *q, double dx, double dy, double r2, double fw, double wij,
-                              struct rate_acc *acc, const int fl)
-{
-    const double rhoi = a->rho, rhoj = q->rho, mj = q->m; /* W_ij, and grad_i W_ij = fw x_ij */
-    double pr2i = a->pr2, beta = 1.0;
-    if (q->type != SPH_FLUID) { /* dummy wall (pressure from fluid_wcsph_wall_pressure) */
-        pr2i = pr2i > 0.0 ? pr2i : 0.0;
-        long j = q->idx;
-        double da = dx * s->wall_nx[j] + dy * s->wall_ny[j] - s->wall_d[j];
-        beta = da > 0.0 ? 1.0 + s->wall_d[j] / da : c->beta_max; /* Eq. 38, REF4 */
-        beta = beta < c->beta_max ? beta : c->beta_max;
-    }
-    const double vijx = a->vx - q->vx, vijy = a->vy - q->vy;
-    const double vdotr = vijx * dx + vijy * dy;
-    if (fl & RATE_CONT) acc->drho += mj * vdotr * fw;
-    double f = pr2i + q->pr2;
-    if (fl & RATE_AV) { /* only approaching pairs: phi = 0 when v_ij . x_ij >= 0 (no branch) */
-        double rbar = 0.5 * (rhoi + rhoj);
-        double phi_rbar = c->h * (vdotr < 0.0 ? vdotr : 0.0) / ((r2 + c->eta2) * rbar); /* phi / rho_bar */
-        f += phi_rbar * (-c->alpha_c0 + c->beta_av * phi_rbar * rbar);                   /* one division */
-    }
-    acc->ax -= mj * f * fw * dx;
-    acc->ay -= mj * f * fw * dy;
-    if (fl & RATE_VISC) { /* mu = rho nu, REF2 Eq. 8 */
-        double v = mj * c->nu * (rhoi + rhoj) / (rhoi * rhoj) * r2 * fw / (r2 + c->eta2) * beta;
-        acc->ax += v * vijx;
-        acc->ay += v * vijy;
-    }
-    if ((fl & RATE_XSPH) && q->type == SPH_FLUID) {
-        double w = wij * mj / (0.5 * (rhoi + rhoj));
-        acc->xsx -= w * vijx;
-        acc->xsy -= w * vijy;
-    }
-}
-
-#define HIT_CHUNK 256
+#define HIT_CHUNK 128
 
 /* The hits of one fluid record, in order: their record numbers, x_ij and the kernel values of
- * kernel_cubic_pairs. */
+ * kernel_cubic_pairs; what fluid_hit_gather reads of each neighbour (v_ij, rho_j, m_j, the two
+ * pressure terms, the wall factor beta, fluid or not, repulsive or not); the pair terms of
+ * fluid_pair_terms (continuity, pressure + AV force, viscous force, XSPH). */
 struct fluid_hits {
     long k[HIT_CHUNK];
     double dx[HIT_CHUNK], dy[HIT_CHUNK], r2[HIT_CHUNK], q[HIT_CHUNK], fw[HIT_CHUNK], w[HIT_CHUNK];
+    double vijx[HIT_CHUNK], vijy[HIT_CHUNK], rhoj[HIT_CHUNK], mj[HIT_CHUNK], pr2i[HIT_CHUNK], pr2j[HIT_CHUNK];
+    double beta[HIT_CHUNK], isfl[HIT_CHUNK];
+    int rep[HIT_CHUNK];
+    double drho[HIT_CHUNK], fx[HIT_CHUNK], fy[HIT_CHUNK], vx[HIT_CHUNK], vy[HIT_CHUNK], xsx[HIT_CHUNK], xsy[HIT_CHUNK];
 };
 
-/* Records of [b, e) within the kernel support of (xi, yi), excluding r = 0 (the particle
- * itself), appended to the nh hits of h (returns the new count), written without branches so
- * the support test costs no mispredictions.  e - b <= HIT_CHUNK - nh. */
+/* Records of [b, e) within the kernel support of (xi, yi) that water interacts with (fluid,
+ * dummy and repulsive walls), excluding r = 0 (the particle itself), appended to the nh hits of
+ * h (returns the new count), written without branches so the support test costs no
+ * mispredictions.  e - b <= HIT_CHUNK - nh. */
 static inline int gather_hits(const struct pair_data *pd, long b, long e, double xi, double yi, double supp2,
                               struct fluid_hits *h, int nh)
 {
@@ -283,12 +252,13 @@ static inline int gather_hits(const struct pair_data *pd, long b, long e, double
         h->k[nh] = kk;
         h->dx[nh] = ddx;
         h->dy[nh] = ddy;
-        nh += (r2 < supp2) & (r2 > 0.0);
+        nh += (r2 < supp2) & (r2 > 0.0) & (pd[kk].type <= SPH_WALL_REPULSIVE); /* not soil, screens */
     }
     return nh;
 }
 
-/* The same over the view records [b, e) (positions copied in record order; their numbers). */
+/* The same over the view records [b, e) (only water and wall records, positions copied in
+ * record order; their numbers). */
 static inline int gather_hits_view(const struct seep_vrec *vr, long b, long e, double xi, double yi, double supp2,
                                    struct fluid_hits *h, int nh)
 {
@@ -302,23 +272,116 @@ static inline int gather_hits_view(const struct seep_vrec *vr, long b, long e, d
     return nh;
 }
 
-/* The pair terms of the nh hits of fluid record a, in their order. */
+/* What fluid record a needs of the neighbour of hit hh (fluid or dummy wall: pressure from
+ * fluid_wcsph_wall_pressure, i's pressure term clamped at 0, beta of REF4 Eq. 38). */
+static inline void fluid_hit_gather(const struct sim *s, const struct rate_ctx *c, const struct pair_data *a,
+                                    struct fluid_hits *h, int hh, const int fl)
+{
+    const struct pair_data *q = &s->pd[h->k[hh]];
+    double pr2i = a->pr2, beta = 1.0;
+    if (q->type != SPH_FLUID) { /* dummy wall */
+        pr2i = pr2i > 0.0 ? pr2i : 0.0;
+        if (fl & RATE_VISC) {
+            long j = q->idx;
+            double da = h->dx[hh] * s->wall_nx[j] + h->dy[hh] * s->wall_ny[j] - s->wall_d[j];
+            beta = da > 0.0 ? 1.0 + s->wall_d[j] / da : c->beta_max; /* Eq. 38, REF4 */
+            beta = beta < c->beta_max ? beta : c->beta_max;
+        }
+    }
+    h->vijx[hh] = a->vx - q->vx;
+    h->vijy[hh] = a->vy - q->vy;
+    h->rhoj[hh] = q->rho;
+    h->mj[hh] = q->m;
+    h->pr2i[hh] = pr2i;
+    h->pr2j[hh] = q->pr2;
+    h->beta[hh] = beta;
+    h->isfl[hh] = q->type == SPH_FLUID;
+    h->rep[hh] = q->type == SPH_WALL_REPULSIVE;
+}
+
+/* The pair terms (REF1, REF2 Eq. 8, XSPH) of the hits from the gathered values, on plain arrays
+ * so they vectorise; fl is a constant where it is inlined.  AV only for approaching pairs:
+ * phi = 0 when v_ij . x_ij >= 0 (no branch), and one division. */
+static inline __attribute__((always_inline)) void fluid_terms_loop(const struct rate_ctx *c, double rhoi, int nh,
+                                                                   struct fluid_hits *h, const int fl)
+{
+    const double hh_av = c->h, eta2 = c->eta2, alpha_c0 = c->alpha_c0, beta_av = c->beta_av, nu = c->nu;
+#pragma omp simd
+    for (int hh = 0; hh < nh; hh++) {
+        const double dx = h->dx[hh], dy = h->dy[hh], r2 = h->r2[hh], fw = h->fw[hh];
+        const double vijx = h->vijx[hh], vijy = h->vijy[hh], rhoj = h->rhoj[hh], mj = h->mj[hh];
+        const double vdotr = vijx * dx + vijy * dy;
+        if (fl & RATE_CONT) h->drho[hh] = mj * vdotr * fw;
+        double f = h->pr2i[hh] + h->pr2j[hh];
+        if (fl & RATE_AV) {
+            double rbar = 0.5 * (rhoi + rhoj);
+            double phi_rbar = hh_av * (vdotr < 0.0 ? vdotr : 0.0) / ((r2 + eta2) * rbar); /* phi / rho_bar */
+            f += phi_rbar * (-alpha_c0 + beta_av * phi_rbar * rbar);
+        }
+        h->fx[hh] = mj * f * fw * dx;
+        h->fy[hh] = mj * f * fw * dy;
+        if (fl & RATE_VISC) { /* mu = rho nu, REF2 Eq. 8 */
+            double v = mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * r2 * fw / (r2 + eta2) * h->beta[hh];
+            h->vx[hh] = v * vijx;
+            h->vy[hh] = v * vijy;
+        }
+        if (fl & RATE_XSPH) { /* fluid neighbours only: 0 for walls (subtracting 0 is exact) */
+            double w = h->w[hh] * mj / (0.5 * (rhoi + rhoj));
+            h->xsx[hh] = h->isfl[hh] != 0.0 ? w * vijx : 0.0;
+            h->xsy[hh] = h->isfl[hh] != 0.0 ? w * vijy : 0.0;
+        }
+    }
+}
+
+/* fluid_terms_loop with the flags as constants (4 hits per AVX2 instruction). */
+SPH_SIMD_CLONES
+static void fluid_pair_terms(const struct rate_ctx *c, double rhoi, int nh, struct fluid_hits *h, int fl)
+{
+    switch (fl & (RATE_CONT | RATE_AV | RATE_VISC | RATE_XSPH)) {
+#define TERMS_CASE(F) case F: fluid_terms_loop(c, rhoi, nh, h, F); break;
+    TERMS_CASE(0) TERMS_CASE(1) TERMS_CASE(2) TERMS_CASE(3) TERMS_CASE(4) TERMS_CASE(5) TERMS_CASE(6)
+    TERMS_CASE(7) TERMS_CASE(8) TERMS_CASE(9) TERMS_CASE(10) TERMS_CASE(11) TERMS_CASE(12) TERMS_CASE(13)
+    TERMS_CASE(14) TERMS_CASE(15)
+#undef TERMS_CASE
+    }
+}
+
+/* The pair terms of the nh hits of fluid record a, summed in their order (each term as the
+ * one-pair expression did: a -= m f grad W, then the viscous and XSPH terms). */
 static inline __attribute__((always_inline)) void fluid_hits_sum(struct sim *s, const struct rate_ctx *c,
                                                                  const struct pair_data *a, struct fluid_hits *h,
                                                                  int nh, struct rate_acc *acc, const int fl)
 {
     kernel_cubic_pairs(&c->k, nh, h->dx, h->dy, h->r2, h->q, h->fw, (fl & RATE_XSPH) ? h->w : NULL);
+    int nrep = 0;
     for (int hh = 0; hh < nh; hh++) {
-        const struct pair_data *q = &s->pd[h->k[hh]];
-        const double ddx = h->dx[hh], ddy = h->dy[hh], r2 = h->r2[hh];
-        if (q->type == SPH_WALL_REPULSIVE) repulsive_pair(c, ddx, ddy, r2, &acc->ax, &acc->ay);
-        else if (q->type <= SPH_WALL) /* not soil, screens */
-            fluid_pair(s, c, a, q, ddx, ddy, r2, h->fw[hh], (fl & RATE_XSPH) ? h->w[hh] : 0.0, acc, fl);
+        fluid_hit_gather(s, c, a, h, hh, fl);
+        nrep += h->rep[hh];
     }
+    fluid_pair_terms(c, a->rho, nh, h, fl);
+    struct rate_acc l = *acc;
+    for (int hh = 0; hh < nh; hh++) {
+        if (nrep && h->rep[hh]) { /* repulsive wall particle (scenes with none skip the test) */
+            repulsive_pair(c, h->dx[hh], h->dy[hh], h->r2[hh], &l.ax, &l.ay);
+            continue;
+        }
+        if (fl & RATE_CONT) l.drho += h->drho[hh];
+        l.ax -= h->fx[hh];
+        l.ay -= h->fy[hh];
+        if (fl & RATE_VISC) {
+            l.ax += h->vx[hh];
+            l.ay += h->vy[hh];
+        }
+        if (fl & RATE_XSPH) {
+            l.xsx -= h->xsx[hh];
+            l.xsy -= h->xsy[hh];
+        }
+    }
+    *acc = l;
 }
 
 /* Gather over the neighbours of fluid record ki (fixed cell order).  The hits of the three rows
- * of cells go into one batch (summed whenever it would overflow), so kernel_cubic_pairs sees all
+ * of cells go into one batch (summed whenever it would overflow), so the vectorised passes see all
  * of them at once; each sum still runs in the neighbours' order. */
 static inline __attribute__((always_inline)) void rates_one(struct sim *s, const struct rate_ctx *c, long ki,
                                                             const int fl)
