@@ -264,16 +264,34 @@ static int buf_room(struct seep_buf *b, long m)
  * the hits, the pairs and each of the sums (S_a, n, B_a accumulate apart) are those of a scan of
  * the whole row.  Candidates are selected without branches, then only the hits are weighed.  The
  * soil records' lists are these lists transposed (transpose_to_soil). */
+/* The hits of a run of candidates: offsets in the run, x_ij, then W (seep_hit_weights). */
+struct seep_hits {
+    int off[SEEP_HIT_CHUNK];
+    double dx[SEEP_HIT_CHUNK], dy[SEEP_HIT_CHUNK], w[SEEP_HIT_CHUNK];
+};
+
 static inline int row_hits(const struct seep_vrec *cand, long cb, long ce, double x, double y, double supp2,
-                           int *hit)
+                           struct seep_hits *h)
 {
     int nh = 0;
     for (long kk = cb; kk < ce; kk++) {
         double ddx = x - cand[kk].x, ddy = y - cand[kk].y;
-        hit[nh] = (int)(kk - cb);
+        h->off[nh] = (int)(kk - cb);
+        h->dx[nh] = ddx;
+        h->dy[nh] = ddy;
         nh += ddx * ddx + ddy * ddy < supp2;
     }
     return nh;
+}
+
+/* W of the hits, on plain arrays, so it vectorises (square roots 4 per AVX2 instruction). */
+SPH_SIMD_CLONES
+static void seep_hit_weights(const struct kernel_cubic *kc, int nh, struct seep_hits *h)
+{
+    const struct kernel_cubic k = *kc;
+#pragma omp simd
+    for (int hh = 0; hh < nh; hh++)
+        h->w[hh] = kernel_cubic_w_select(&k, sqrt(h->dx[hh] * h->dx[hh] + h->dy[hh] * h->dy[hh]) * k.inv_h);
 }
 
 static int fill_record(struct sim *s, const struct kernel_cubic *kc, long k, struct seep_buf *b)
@@ -285,19 +303,19 @@ static int fill_record(struct sim *s, const struct kernel_cubic *kc, long k, str
     double nsum = 0.0, cov = 0.0, wall = 0.0;
     long m0 = b->n;
     long rb[3], re[3];
-    int hit[SEEP_HIT_CHUNK];
+    struct seep_hits hs;
     neighbour_cells_rows_of(&s->grid, k, rb, re);
     for (int r = 0; r < 3; r++) {
         const long r0 = vs->pre[rb[r]], r1 = vs->pre[re[r]];
         if (buf_room(b, r1 - r0)) return -1;
         for (long cb = r0; cb < r1; cb += SEEP_HIT_CHUNK) {
             long ce = r1 - cb > SEEP_HIT_CHUNK ? cb + SEEP_HIT_CHUNK : r1;
-            int nh = row_hits(vs->rec, cb, ce, a->x, a->y, supp2, hit);
+            int nh = row_hits(vs->rec, cb, ce, a->x, a->y, supp2, &hs);
+            seep_hit_weights(kc, nh, &hs);
             for (int h = 0; h < nh; h++) {
-                const long kq = cb + hit[h];
+                const long kq = cb + hs.off[h];
                 const struct seep_vrec *q = &vs->rec[kq];
-                double ddx = a->x - q->x, ddy = a->y - q->y;
-                double w = kernel_cubic_w_select(kc, sqrt(ddx * ddx + ddy * ddy) * kc->inv_h);
+                const double w = hs.w[h];
                 b->p[b->n++] = (struct seep_pair){ q->k, vs->sf[kq], w, vs->v[kq] }; /* c: V_i until _water */
                 double vol_w = vs->v[kq] * w;             /* V_i W_ai */
                 cov += vol_w;                             /* S_a */
@@ -312,12 +330,11 @@ static int fill_record(struct sim *s, const struct kernel_cubic *kc, long k, str
         const long r0 = vw->pre[rb[r]], r1 = vw->pre[re[r]];
         for (long cb = r0; cb < r1; cb += SEEP_HIT_CHUNK) {
             long ce = r1 - cb > SEEP_HIT_CHUNK ? cb + SEEP_HIT_CHUNK : r1;
-            int nh = row_hits(vw->rec, cb, ce, a->x, a->y, supp2, hit);
+            int nh = row_hits(vw->rec, cb, ce, a->x, a->y, supp2, &hs);
+            seep_hit_weights(kc, nh, &hs);
             for (int h = 0; h < nh; h++) {
-                const long kq = cb + hit[h];
-                const struct seep_vrec *q = &vw->rec[kq];
-                double ddx = a->x - q->x, ddy = a->y - q->y;
-                double w = kernel_cubic_w_select(kc, sqrt(ddx * ddx + ddy * ddy) * kc->inv_h);
+                const long kq = cb + hs.off[h];
+                const double w = hs.w[h];
                 wall += vw->v[kq] * w;                    /* B_a (V_w = m_w / rho0) */
             }
         }
