@@ -106,9 +106,6 @@ static int field_table(struct sim *s, struct sim_field *f)
     F(deyy, sizeof(double), 1, NULL, 0);
     F(dexy, sizeof(double), 1, NULL, 0);
     F(gamma_max, sizeof(double), 1, "gamma_max", 0);
-    F(rsxx, sizeof(double), 0, NULL, 0);
-    F(rsyy, sizeof(double), 0, NULL, 0);
-    F(rsxy, sizeof(double), 0, NULL, 0);
     F(body, sizeof(int), 1, "body", 1);
     F(rho_rates, sizeof(double), 1, NULL, 0);
 #undef F
@@ -133,8 +130,6 @@ static int field_wanted(const struct sim *s, void **ptr)
     if (ptr == (void **)&s->xsx || ptr == (void **)&s->xsy) return s->par.xsph_eps > 0.0;
     if (ptr == (void **)&s->wall_nx || ptr == (void **)&s->wall_ny || ptr == (void **)&s->wall_d)
         return s->with_wall_normals;
-    if (ptr == (void **)&s->rsxx || ptr == (void **)&s->rsyy || ptr == (void **)&s->rsxy)
-        return s->par.soil && s->par.soil_as_eps > 0.0;
     if (ptr == (void **)&s->body) return s->par.n_bodies > 0;
     if (ptr == (void **)&s->rho_rates) return s->par.seepage;
     void **soil[] = { (void **)&s->sxx, (void **)&s->syy, (void **)&s->szz, (void **)&s->sxy,

@@ -78,7 +78,6 @@ struct sim {
     double *exx, *eyy, *exy;            /* accumulated strain [1] */
     double *dexx, *deyy, *dexy;         /* strain rate [s-1] */
     double *gamma_max;                  /* max shear strain sqrt((exx-eyy)^2 + (2 exy)^2) [1] */
-    double *rsxx, *rsyy, *rsxy;         /* artificial stress R [Pa m6 kg-2] (soil_as_eps > 0) */
     /* rigid bodies (allocated only with par.n_bodies > 0; rigid_body.c) */
     struct rigid_body *bodies;          /* par.n_bodies bodies: velocity, width, displacement */
     int *body;                          /* per particle: body 1..n_bodies of a wall particle, 0 none */

@@ -79,25 +79,12 @@ static void artificial_stress_one(double eps, double rho, const double sig[4], d
     r[2] = cs * (r1 - r2);
 }
 
-static void artificial_stress_all(struct sim *s, double eps)
-{
-    const long nall = s->n + s->n_ghost;
-#pragma omp parallel for schedule(static, 64)
-    for (long i = 0; i < nall; i++) {
-        if (s->type[i] != SPH_SOIL) continue;
-        double sig[4] = { s->sxx[i], s->syy[i], s->szz[i], s->sxy[i] }, r[3];
-        artificial_stress_one(eps, s->rho[i], sig, r);
-        s->rsxx[i] = r[0];
-        s->rsyy[i] = r[1];
-        s->rsxy[i] = r[2];
-    }
-}
-
 /* Accumulated sums of one soil particle. */
 struct soil_acc { double ax, ay, drho, lxx, lxy, lyx, lyy; };
 
-/* Soil pair records in cell order (one per pair record; only soil ones are filled), and the
- * positions and selection flags of all records for soil_select. */
+/* Soil pair records in cell order (one per pair record; only soil ones are filled, with the
+ * artificial stress R of their slot), and the positions and selection flags of all records for
+ * soil_select. */
 static int soil_pack(struct sim *s, int with_as)
 {
     const long nall = s->n + s->n_ghost;
@@ -130,9 +117,14 @@ static int soil_pack(struct sim *s, int with_as)
         o->sxx = s->sxx[j] * ir2;
         o->syy = s->syy[j] * ir2;
         o->sxy = s->sxy[j] * ir2;
-        o->rxx = with_as ? s->rsxx[j] : 0.0;
-        o->ryy = with_as ? s->rsyy[j] : 0.0;
-        o->rxy = with_as ? s->rsxy[j] : 0.0;
+        double r[3] = { 0.0, 0.0, 0.0 };
+        if (with_as) { /* R of the record's own slot (a ghost's from its own stress) */
+            const double sig[4] = { s->sxx[j], s->syy[j], s->szz[j], s->sxy[j] };
+            artificial_stress_one(s->par.soil_as_eps, s->rho[j], sig, r);
+        }
+        o->rxx = r[0];
+        o->ryy = r[1];
+        o->rxy = r[2];
         o->has_r = o->rxx != 0.0 || o->ryy != 0.0 || o->rxy != 0.0; /* R = 0 unless in tension */
         o->vol = d->m / d->rho;
         o->pad = 0;
@@ -359,7 +351,6 @@ int soil_sph_rates(struct sim *s)
     c.as_n = p->soil_as_n;
     c.inv_wdx = 1.0 / kernel_cubic_w(&c.k, p->dx * c.k.inv_h);
     c.view = coupling_seepage_view(s, SEEP_VIEW_SOIL_LOOP);
-    if (c.as_eps > 0.0) artificial_stress_all(s, c.as_eps);
     int rc = soil_pack(s, c.as_eps > 0.0);
     if (rc) return rc;
     const long nall = s->n + s->n_ghost, n = s->n;

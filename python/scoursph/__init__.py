@@ -8,6 +8,10 @@ import os as _os
 # is loaded; an explicit OMP_WAIT_POLICY or GOMP_SPINCOUNT in the environment wins.
 if "OMP_WAIT_POLICY" not in _os.environ and "GOMP_SPINCOUNT" not in _os.environ:
     _os.environ["GOMP_SPINCOUNT"] = "10000"
+# numpy's OpenBLAS starts one thread per core that spins after each BLAS call, against the
+# engine's OpenMP threads; the package's linear algebra is on small arrays, so one BLAS thread
+# (unless OPENBLAS_NUM_THREADS is set; it takes effect only where numpy is not loaded yet).
+_os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 from .errors import ScourSphError, ConfigError, SimulationUnstable
 from .config import load_config, resolve_config
 from .simulation import Simulation
