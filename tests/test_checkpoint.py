@@ -81,7 +81,7 @@ def test_checkpoint_holds_every_allocated_field(tmp_path):
     p = tmp_path / "c.ckpt"
     sim.write_checkpoint(p)
     blob = p.read_bytes()
-    for key in ("x", "vxh", "rhoh", "sxx", "sxxh", "dsxx", "exx", "gamma_max", "rsxx", "wall_nx", "t", "dt",
+    for key in ("x", "vxh", "rhoh", "sxx", "sxxh", "dsxx", "exx", "gamma_max", "dexx", "wall_nx", "t", "dt",
                 "dt_prev", "step", "max_accel"):
         assert key.encode() in blob, key
 
