@@ -105,6 +105,7 @@ static int field_table(struct sim *s, struct sim_field *f)
     F(dexx, sizeof(double), 1, NULL, 0);
     F(deyy, sizeof(double), 1, NULL, 0);
     F(dexy, sizeof(double), 1, NULL, 0);
+    F(wxy, sizeof(double), 0, NULL, 0);
     F(gamma_max, sizeof(double), 1, "gamma_max", 0);
     F(body, sizeof(int), 1, "body", 1);
     F(rho_rates, sizeof(double), 1, NULL, 0);
@@ -136,7 +137,7 @@ static int field_wanted(const struct sim *s, void **ptr)
                       (void **)&s->sxxh, (void **)&s->syyh, (void **)&s->szzh, (void **)&s->sxyh,
                       (void **)&s->dsxx, (void **)&s->dsyy, (void **)&s->dszz, (void **)&s->dsxy,
                       (void **)&s->exx, (void **)&s->eyy, (void **)&s->exy, (void **)&s->dexx,
-                      (void **)&s->deyy, (void **)&s->dexy, (void **)&s->gamma_max };
+                      (void **)&s->deyy, (void **)&s->dexy, (void **)&s->wxy, (void **)&s->gamma_max };
     for (size_t k = 0; k < sizeof soil / sizeof soil[0]; k++)
         if (ptr == soil[k]) return s->par.soil;
     return 1;

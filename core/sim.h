@@ -77,6 +77,7 @@ struct sim {
     double *dsxx, *dsyy, *dszz, *dsxy;  /* stress rate [Pa s-1] */
     double *exx, *eyy, *exy;            /* accumulated strain [1] */
     double *dexx, *deyy, *dexy;         /* strain rate [s-1] */
+    double *wxy;                        /* spin (dvx/dy - dvy/dx) / 2 of the last rates [s-1] */
     double *gamma_max;                  /* max shear strain sqrt((exx-eyy)^2 + (2 exy)^2) [1] */
     /* rigid bodies (allocated only with par.n_bodies > 0; rigid_body.c) */
     struct rigid_body *bodies;          /* par.n_bodies bodies: velocity, width, displacement */

@@ -53,45 +53,6 @@ double soil_dp_yield(const struct soil_dp *m, const double sigma[4])
     return soil_dp_f(m, i1, q);
 }
 
-/* lambda_dot [s-1] at deviator s, invariants (i1, q = sqrt(J2)), strain rate d, tr = tr(d);
- * 0 off the surface, at the apex or when unloading (tolerance: soil_drucker_prager.h). */
-static double soil_dp_lambda_dot(const struct soil_dp *m, const double s[4], double i1, double q,
-                                 const double d[3], double tr)
-{
-    double scale = fmax(fmax(m->k_c, fabs(i1)), 1.0);
-    double tol = SOIL_DP_TOL * scale;
-    double s_d, lam;
-    if (!(soil_dp_f(m, i1, q) >= -tol) || !(q > tol)) return 0.0;
-    s_d = s[0] * d[0] + s[1] * d[1] + 2.0 * s[3] * d[2];   /* s:eps, e_zz = 0 */
-    lam = (3.0 * m->alpha_phi * m->K * tr + m->G * s_d / q)
-          / (9.0 * m->alpha_phi * m->alpha_psi * m->K + m->G);
-    return lam > 0.0 ? lam : 0.0;
-}
-
-double soil_dp_rate(const struct soil_dp *m, const double sigma[4], const double strain_rate[3],
-                    double spin, double rate[4])
-{
-    const double *d = strain_rate;
-    double s[4], i1, q, lam;
-    double tr = d[0] + d[1];
-    double e[4] = { d[0] - tr / 3.0, d[1] - tr / 3.0, -tr / 3.0, d[2] };   /* deviator, e_zz = 0 */
-    double kt = m->K * tr, g2 = 2.0 * m->G;
-    int k;
-    soil_dp_invariants(sigma, s, &i1, &q);
-    /* Jaumann terms sigma^{ag} w^{bg} + sigma^{gb} w^{ag}, then Hooke's law */
-    rate[0] = 2.0 * sigma[3] * spin + g2 * e[0] + kt;
-    rate[1] = -2.0 * sigma[3] * spin + g2 * e[1] + kt;
-    rate[2] = g2 * e[2] + kt;
-    rate[3] = spin * (sigma[1] - sigma[0]) + g2 * e[3];
-    lam = soil_dp_lambda_dot(m, s, i1, q, d, tr);
-    if (lam > 0.0) {
-        double vol = lam * 3.0 * m->K * m->alpha_psi, dev = lam * m->G / q;
-        for (k = 0; k < 3; k++) rate[k] -= vol + dev * s[k];
-        rate[3] -= dev * s[3];
-    }
-    return lam;
-}
-
 void soil_dp_update(const struct soil_dp *m, double sigma[4], const double strain_rate[3], double spin,
                     double dt)
 {

@@ -107,9 +107,48 @@ int soil_dp_init(struct soil_dp *m, double E, double nu, double phi, double c, d
 /* Yield function f [Pa] of sigma: < 0 inside, 0 on the surface. */
 double soil_dp_yield(const struct soil_dp *m, const double sigma[4]);
 
+
+/* lambda_dot [s-1] at deviator s, invariants (i1, q = sqrt(J2)), strain rate d, tr = tr(d);
+ * 0 off the surface, at the apex or when unloading (tolerance above).  Branch-free (the
+ * division of an off-surface state is computed and not taken), so a pass over all particles
+ * vectorises (soil_sph.c). */
+static inline double soil_dp_lambda_dot(const struct soil_dp *m, const double s[4], double i1, double q,
+                                        const double d[3], double tr)
+{
+    const double a1 = fabs(i1), kc = m->k_c > a1 ? m->k_c : a1;
+    const double scale = kc > 1.0 ? kc : 1.0; /* max(k_c, |I1|, 1 Pa); selects, so it vectorises */
+    const double tol = SOIL_DP_TOL * scale;
+    const int on = (soil_dp_f(m, i1, q) >= -tol) & (q > tol);
+    const double s_d = s[0] * d[0] + s[1] * d[1] + 2.0 * s[3] * d[2];   /* s:eps, e_zz = 0 */
+    const double lam = (3.0 * m->alpha_phi * m->K * tr + m->G * s_d / q)
+                       / (9.0 * m->alpha_phi * m->alpha_psi * m->K + m->G);
+    return (on & (lam > 0.0)) ? lam : 0.0;
+}
+
 /* Stress rate dsigma/dt [Pa s-1] into rate[4]; returns lambda_dot [s-1] (0 when elastic). */
-double soil_dp_rate(const struct soil_dp *m, const double sigma[4], const double strain_rate[3],
-                    double spin, double rate[4]);
+static inline double soil_dp_rate(const struct soil_dp *m, const double sigma[4], const double strain_rate[3],
+                                  double spin, double rate[4])
+{
+    const double *d = strain_rate;
+    double s[4], i1, q;
+    const double tr = d[0] + d[1];
+    const double e[4] = { d[0] - tr / 3.0, d[1] - tr / 3.0, -tr / 3.0, d[2] };   /* deviator, e_zz = 0 */
+    const double kt = m->K * tr, g2 = 2.0 * m->G;
+    soil_dp_invariants(sigma, s, &i1, &q);
+    /* Jaumann terms sigma^{ag} w^{bg} + sigma^{gb} w^{ag}, then Hooke's law */
+    rate[0] = 2.0 * sigma[3] * spin + g2 * e[0] + kt;
+    rate[1] = -2.0 * sigma[3] * spin + g2 * e[1] + kt;
+    rate[2] = g2 * e[2] + kt;
+    rate[3] = spin * (sigma[1] - sigma[0]) + g2 * e[3];
+    const double lam = soil_dp_lambda_dot(m, s, i1, q, d, tr);
+    const int plastic = lam > 0.0;
+    const double vol = lam * 3.0 * m->K * m->alpha_psi, dev = lam * m->G / q;
+    rate[0] = plastic ? rate[0] - (vol + dev * s[0]) : rate[0];
+    rate[1] = plastic ? rate[1] - (vol + dev * s[1]) : rate[1];
+    rate[2] = plastic ? rate[2] - (vol + dev * s[2]) : rate[2];
+    rate[3] = plastic ? rate[3] - dev * s[3] : rate[3];
+    return lam;
+}
 
 /* The two return corrections, each alone; they return 1 when they changed sigma, else 0.
  * Inline and without branches (the unchanged case subtracts 0 or selects the old value, both

@@ -321,17 +321,45 @@ static void soil_rates_one(struct sim *s, const struct soil_ctx *c, long ki, str
     s->ax[i] = acc.ax + c->gx;
     s->ay[i] = acc.ay + c->gy;
     s->drho[i] = acc.drho;
-    double eps[3] = { acc.lxx, acc.lyy, 0.5 * (acc.lxy + acc.lyx) };
-    double spin = 0.5 * (acc.lxy - acc.lyx);
-    double sig[4] = { s->sxx[i], s->syy[i], s->szz[i], s->sxy[i] }, rate[4];
-    soil_dp_rate(&s->soil_m, sig, eps, spin, rate); /* Jaumann D-P rate, REF1 Eq. 27 */
-    s->dsxx[i] = rate[0];
-    s->dsyy[i] = rate[1];
-    s->dszz[i] = rate[2];
-    s->dsxy[i] = rate[3];
-    s->dexx[i] = eps[0];
-    s->deyy[i] = eps[1];
-    s->dexy[i] = eps[2];
+    s->dexx[i] = acc.lxx; /* strain rate and spin; the stress rate follows in soil_stress_rates */
+    s->deyy[i] = acc.lyy;
+    s->dexy[i] = 0.5 * (acc.lxy + acc.lyx);
+    s->wxy[i] = 0.5 * (acc.lxy - acc.lyx);
+}
+
+/* The Jaumann-rate D-P stress rate (REF1 Eq. 27) of the soil particles of [b, e) from their
+ * stress, strain rate and spin, vectorised (branch-free soil_dp_rate; other particles keep
+ * their values). */
+SPH_SIMD_CLONES
+static void stress_rate_range(const struct soil_dp *m, const int *restrict type, const double *restrict sxx,
+                              const double *restrict syy, const double *restrict szz, const double *restrict sxy,
+                              const double *restrict dexx, const double *restrict deyy,
+                              const double *restrict dexy, const double *restrict wxy, double *restrict dsxx,
+                              double *restrict dsyy, double *restrict dszz, double *restrict dsxy, long n)
+{
+    const struct soil_dp mm = *m;
+    for (long i = 0; i < n; i++) {
+        const int soil = type[i] == SPH_SOIL;
+        const double sig[4] = { sxx[i], syy[i], szz[i], sxy[i] }, eps[3] = { dexx[i], deyy[i], dexy[i] };
+        double rate[4];
+        soil_dp_rate(&mm, sig, eps, wxy[i], rate);
+        dsxx[i] = soil ? rate[0] : dsxx[i];
+        dsyy[i] = soil ? rate[1] : dsyy[i];
+        dszz[i] = soil ? rate[2] : dszz[i];
+        dsxy[i] = soil ? rate[3] : dsxy[i];
+    }
+}
+
+#define SOIL_RATE_CHUNK 256
+
+static void soil_stress_rates(struct sim *s)
+{
+    const long n = s->n;
+#pragma omp parallel for schedule(static)
+    for (long b = 0; b < n; b += SOIL_RATE_CHUNK)
+        stress_rate_range(&s->soil_m, s->type + b, s->sxx + b, s->syy + b, s->szz + b, s->sxy + b, s->dexx + b,
+                          s->deyy + b, s->dexy + b, s->wxy + b, s->dsxx + b, s->dsyy + b, s->dszz + b,
+                          s->dsxy + b, n - b > SOIL_RATE_CHUNK ? SOIL_RATE_CHUNK : n - b);
 }
 
 int soil_sph_rates(struct sim *s)
@@ -363,6 +391,7 @@ int soil_sph_rates(struct sim *s)
         for (long ki = 0; ki < nall; ki++)
             if (s->pd[ki].type == SPH_SOIL && s->pd[ki].idx < n) soil_rates_one(s, &c, ki, &h);
     }
+    soil_stress_rates(s);
     return 0;
 }
 
