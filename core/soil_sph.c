@@ -36,8 +36,14 @@
  *   sigma^{n+1/2} = R(sigma^n + dt/2 dsigma^n),  sigma^{n+1} = R(sigma^{n+1/2} + dt/2 dsigma^{n+1})
  * R the return corrections (tension cracking, then scaling back; soil_dp_return).
  *
- * Not in this slice: soil-water interaction (scenes with both phases are refused by
- * sph_prepare), and soil against repulsive wall particles (refused too).
+ * Loop structure (every sum over a particle's neighbours in cell order, a gather, so the
+ * result does not depend on the thread count): the neighbours of the three rows of cells in one
+ * batch (soil_select), the kernel values (kernel_cubic_pairs), a scalar gather of the
+ * neighbours' values, the pair terms in a vectorised pass (soil_pair_terms), the ordered sums;
+ * then the stress rates of all soil particles in a vectorised pass (soil_stress_rates).
+ *
+ * Water in the pores acts through coupling_seepage.c (seepage force, pore pressure).  Soil
+ * against repulsive wall particles is refused by sph_prepare.
  *
  * Units: stress [Pa], strain [1], rates [s-1], densities [kg m-3], E [Pa], c_p [m s-1].
  */
