@@ -256,6 +256,12 @@ static int buf_room(struct seep_buf *b, long m)
     return 0;
 }
 
+/* The hits of a run of candidates: offsets in the run, x_ij, then W (seep_hit_weights). */
+struct seep_hits {
+    int off[SEEP_HIT_CHUNK];
+    double dx[SEEP_HIT_CHUNK], dy[SEEP_HIT_CHUNK], w[SEEP_HIT_CHUNK];
+};
+
 /* Soil neighbours of water record k (real or ghost) within the support (r = 0 included:
  * overlapping lattices) appended to b in cell order with W; a real record also gets n, S and the
  * drag weight omega = chi / S.  Only the soil records are tested, then (where the record has soil
@@ -264,12 +270,6 @@ static int buf_room(struct seep_buf *b, long m)
  * the hits, the pairs and each of the sums (S_a, n, B_a accumulate apart) are those of a scan of
  * the whole row.  Candidates are selected without branches, then only the hits are weighed.  The
  * soil records' lists are these lists transposed (transpose_to_soil). */
-/* The hits of a run of candidates: offsets in the run, x_ij, then W (seep_hit_weights). */
-struct seep_hits {
-    int off[SEEP_HIT_CHUNK];
-    double dx[SEEP_HIT_CHUNK], dy[SEEP_HIT_CHUNK], w[SEEP_HIT_CHUNK];
-};
-
 static inline int row_hits(const struct seep_vrec *cand, long cb, long ce, double x, double y, double supp2,
                            struct seep_hits *h)
 {
