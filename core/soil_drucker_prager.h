@@ -107,7 +107,6 @@ int soil_dp_init(struct soil_dp *m, double E, double nu, double phi, double c, d
 /* Yield function f [Pa] of sigma: < 0 inside, 0 on the surface. */
 double soil_dp_yield(const struct soil_dp *m, const double sigma[4]);
 
-
 /* lambda_dot [s-1] at deviator s, invariants (i1, q = sqrt(J2)), strain rate d, tr = tr(d);
  * 0 off the surface, at the apex or when unloading (tolerance above).  Branch-free (the
  * division of an off-surface state is computed and not taken), so a pass over all particles

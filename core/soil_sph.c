@@ -333,9 +333,14 @@ static void soil_rates_one(struct sim *s, const struct soil_ctx *c, long ki, str
     s->wxy[i] = 0.5 * (acc.lxy - acc.lyx);
 }
 
-/* The Jaumann-rate D-P stress rate (REF1 Eq. 27) of the soil particles of [b, e) from their
+/* The per-particle soil passes (stress rate, stress kick) run over all particles in chunks of
+ * this many, one chunk per call of their vectorised range function. */
+#define SOIL_PASS_CHUNK 256
+
+/* The Jaumann-rate D-P stress rate (REF1 Eq. 27) of the soil particles of [0, n) from their
  * stress, strain rate and spin, vectorised (branch-free soil_dp_rate; other particles keep
- * their values). */
+ * their values).  restrict parameters rather than omp simd: omp simd would give each lane its
+ * own copy of sig, eps and rate (their addresses are taken), and those copies do not vectorise. */
 SPH_SIMD_CLONES
 static void stress_rate_range(const struct soil_dp *m, const int *restrict type, const double *restrict sxx,
                               const double *restrict syy, const double *restrict szz, const double *restrict sxy,
@@ -356,16 +361,14 @@ static void stress_rate_range(const struct soil_dp *m, const int *restrict type,
     }
 }
 
-#define SOIL_RATE_CHUNK 256
-
 static void soil_stress_rates(struct sim *s)
 {
     const long n = s->n;
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b < n; b += SOIL_RATE_CHUNK)
+    for (long b = 0; b < n; b += SOIL_PASS_CHUNK)
         stress_rate_range(&s->soil_m, s->type + b, s->sxx + b, s->syy + b, s->szz + b, s->sxy + b, s->dexx + b,
                           s->deyy + b, s->dexy + b, s->wxy + b, s->dsxx + b, s->dsyy + b, s->dszz + b,
-                          s->dsxy + b, n - b > SOIL_RATE_CHUNK ? SOIL_RATE_CHUNK : n - b);
+                          s->dsxy + b, n - b > SOIL_PASS_CHUNK ? SOIL_PASS_CHUNK : n - b);
 }
 
 int soil_sph_rates(struct sim *s)
@@ -459,14 +462,12 @@ static void kick_stress_range(const struct sim *s, long b, long e, double half, 
     for (long i = b; i < e; i++) kick_stress_full(&m, a, i, half);
 }
 
-#define SOIL_KICK_CHUNK 256
-
 void soil_sph_kick_stress(struct sim *s, double half, int to_half)
 {
     const long n = s->n;
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b < n; b += SOIL_KICK_CHUNK)
-        kick_stress_range(s, b, n - b > SOIL_KICK_CHUNK ? b + SOIL_KICK_CHUNK : n, half, to_half);
+    for (long b = 0; b < n; b += SOIL_PASS_CHUNK)
+        kick_stress_range(s, b, n - b > SOIL_PASS_CHUNK ? b + SOIL_PASS_CHUNK : n, half, to_half);
 }
 
 void soil_sph_pressure(struct sim *s)
