@@ -10,6 +10,9 @@ soil and water timing is repeated (``repeat``, interleaved) and the fastest of e
 Then, on 2 threads, each spacing runs to ``t_end`` and the normalised runout
 (L_inf - L0)/L0 is compared with the planar law 1.2 a (Lube et al. 2005; see
 ../shared/reference/lube_2005_collapse.md and tests/validation/test_granular_collapse.py).
+L_inf is the end of the deposit (analysis.deposit_front: where it is thinner than 1 mm); the
+foremost particle's runout is reported beside it (it follows the isolated particles beyond
+the deposit, and does not converge with dx).
 """
 from __future__ import annotations
 
@@ -20,7 +23,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from .bench import FULL_THREADS, _find, _load_average, _machine, spacing_for, timed_advance
-from .analysis import dambreak_scales
+from .analysis import dambreak_scales, deposit_front
 from .config import load_config
 from .errors import SimulationUnstable
 from .simulation import Simulation, set_threads
@@ -44,11 +47,12 @@ def collapse_full(config: Path, dx: float, t_end: float) -> dict:
     except SimulationUnstable as e:
         status = f"unstable: {e}"
     soil = sim.type == SOIL_KIND
-    runout = (float(sim.x[soil].max()) - L0) / L0
+    runout = (deposit_front(sim.x[soil], dx * dx) - L0) / L0
+    farthest = (float(sim.x[soil].max()) - L0) / L0
     law = 1.2 * H0 / L0
     return dict(spacing=dx, particles=sim.n, soil=int(soil.sum()), steps=sim.steps, t_end=sim.time,
                 wall_s=sim.wall_time, particle_steps_per_s=sim.n * sim.steps / sim.wall_time if sim.wall_time else None,
-                runout=runout, runout_law=law, runout_rel_error=runout / law - 1.0, status=status)
+                runout=runout, runout_farthest=farthest, runout_law=law, runout_rel_error=runout / law - 1.0, status=status)
 
 
 def _best(rows: list) -> dict:
@@ -97,6 +101,7 @@ def run_soil_bench(spacings: Sequence[float] = SPACINGS, threads: Sequence[int] 
     full = result["full"]
     if len(full) >= 2:
         result["runout_change_dx_half"] = full[1]["runout"] / full[0]["runout"] - 1.0
+        result["runout_farthest_change_dx_half"] = full[1]["runout_farthest"] / full[0]["runout_farthest"] - 1.0
     result["machine"]["load_average_end"] = _load_average()
     return result
 
@@ -114,14 +119,17 @@ def format_soil_table(result: dict) -> str:
                     f"{w / 1e6 if w else float('nan'):>14.2f} M {r['ratio'] or float('nan'):>10.2f}"
                     + ("" if r["status"] == "ok" else f"  ({r['status']})"))
     rows.append("")
-    rows.append(f"full runs to t = {result['t_end']:g} s on {FULL_THREADS} threads: runout (L_inf - L0)/L0 vs 1.2 a")
+    rows.append(f"full runs to t = {result['t_end']:g} s on {FULL_THREADS} threads: runout (L_inf - L0)/L0 of the "
+                f"deposit vs 1.2 a, and of the foremost particle")
     rows.append(f"{'dx [m]':>8} {'particles':>9} {'steps':>6} {'wall [s]':>8} {'p-steps/s':>11} {'runout':>7} "
-                f"{'law':>5} {'error':>8}")
+                f"{'law':>5} {'error':>8} {'foremost':>8}")
     for r in result["full"]:
         pss = r["particle_steps_per_s"]
         rows.append(f"{r['spacing']:>8g} {r['particles']:>9} {r['steps']:>6} {r['wall_s']:>8.2f} "
                     f"{pss / 1e6 if pss else float('nan'):>9.2f} M {r['runout']:>7.3f} {r['runout_law']:>5.2f} "
-                    f"{100 * r['runout_rel_error']:>+7.1f}%" + ("" if r["status"] == "ok" else f"  ({r['status']})"))
+                    f"{100 * r['runout_rel_error']:>+7.1f}% {r.get('runout_farthest', float('nan')):>8.3f}"
+                + ("" if r["status"] == "ok" else f"  ({r['status']})"))
     if "runout_change_dx_half" in result:
-        rows.append(f"runout change dx -> dx/2: {100 * result['runout_change_dx_half']:+.1f} %")
+        rows.append(f"runout change dx -> dx/2: {100 * result['runout_change_dx_half']:+.1f} % (deposit), "
+                    f"{100 * result.get('runout_farthest_change_dx_half', float('nan')):+.1f} % (foremost particle)")
     return "\n".join(rows)
