@@ -33,7 +33,9 @@ def deposit_front(x: np.ndarray, area: float, x_back: float = 0.0, thickness: fl
     of spacing dx, i.e. its mass over the initial density).  Scanning from the back, the first
     bin thinner than ``thickness`` ends the deposit; the front is where t crosses
     ``thickness``, linear between that bin's centre and the one behind it (x_back when the
-    first bin is already thinner).  Unlike the foremost particle, it does not follow the
+    first bin is already thinner), but not beyond the particles up to that bin (the foremost of
+    them plus half a spacing, sqrt(area)): a deposit with a sharp end (a block) ends there, not
+    half a bin further on.  Unlike the foremost particle, it does not follow the
     isolated particles beyond the deposit, whose number and reach grow as dx shrinks (a layer of
     one particle every few spacings has a thickness of a fraction of dx).
     """
@@ -45,13 +47,14 @@ def deposit_front(x: np.ndarray, area: float, x_back: float = 0.0, thickness: fl
     if x.size == 0:
         return float(x_back)
     nb = int(np.floor((x.max() - x_back) / bin_width)) + 2  # the last bin lies beyond every particle
-    counts = np.bincount(((x - x_back) // bin_width).astype(int), minlength=nb)
-    t = counts * area / bin_width
+    b = ((x - x_back) // bin_width).astype(int)
+    t = np.bincount(b, minlength=nb) * area / bin_width
     k = int(np.argmax(t < thickness))
     if k == 0:
         return float(x_back)
     c0 = x_back + (k - 0.5) * bin_width  # centre of bin k - 1
-    return float(c0 + (t[k - 1] - thickness) / (t[k - 1] - t[k]) * bin_width)
+    crossing = c0 + (t[k - 1] - thickness) / (t[k - 1] - t[k]) * bin_width
+    return float(min(crossing, x[b <= k].max() + 0.5 * np.sqrt(area)))
 
 
 def dambreak_scales(cfg: Mapping) -> tuple[float, float, float]:
