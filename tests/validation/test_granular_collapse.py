@@ -16,12 +16,12 @@ Measurements (soil particle centres, nothing interpolated):
   (N dx^2 / w) in bins w = 1 cm wide from the back wall, read linearly between bin centres.
   1 mm is 1 % of H0, under half a particle layer at dx = 2.5 mm, and about the diameter of the
   experiment's rods (1 and 1.5 mm): a thinner layer is a scatter of separate particles, not a
-  deposit.  The foremost particle is reported too: it is
-  an isolated particle of that scatter, whose reach grows as dx shrinks.  At dx = 2.5 and
+  deposit.  The foremost particle is reported too: it is an isolated particle of that scatter,
+  whose reach grows as dx shrinks.  At dx = 2.5 and
   1.25 mm the deposit's thickness agrees to 0.5 mm wherever it exceeds 1 mm; beyond it lies a
   scatter with a thickness of 0.2-0.5 mm (one particle every few spacings) that ends at 0.53 m
   at 2.5 mm and at 0.575 m at 1.25 mm.  The deposit end is insensitive to the choice: 1.51 and
-  1.49 at 2.5 and 1.25 mm (-1.3 %) with 1 mm and 1 cm; -4 % to -3 % with thresholds of 0.5 and
+  1.49 at 2.5 and 1.25 mm (-1.3 %) with 1 mm and 1 cm; -4 % and -3 % with thresholds of 0.5 and
   2 mm; -3 % and -6 % with 2 cm bins and 1 or 2 mm (a run with other sampling times, so other
   time steps, gives 1.495 and 1.48).
 * back height = max y of the soil particles in the first two lattice columns (x < 2 dx) at
