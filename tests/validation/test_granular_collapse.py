@@ -110,7 +110,6 @@ from .reference import CONFIG, power_law
 L0, H0, DX = 0.2, 0.1, 0.0025
 T_END, SAMPLE = 0.9, 0.02
 T_FAILURE, GAMMA_PLASTIC = 0.05, 0.05
-RUNOUT_THICKNESS, RUNOUT_BIN = 1e-3, 0.01  # the deposit ends where it is thinner than 1 mm (module doc)
 T_END_HALF = 0.65
 PHI = 19.8
 
@@ -152,21 +151,17 @@ def run_collapse(overrides=(), t_end=T_END, h0=H0):
         m, vx, vy = sim.mass[soil], sim.vx[soil], sim.vy[soil]
         ke.append(0.5 * np.sum(m * (vx * vx + vy * vy)))
         front.append((sim.time, sim.x[soil].max()))
-        deposit.append((sim.time, deposit_end(sim.x[soil], dx)))
+        deposit.append((sim.time, deposit_front(sim.x[soil], dx * dx)))
     soil = sim.type == 3
     x, y = sim.x[soil], sim.y[soil]
     return dict(ke=np.array(ke), front=np.array(front), deposit=np.array(deposit), x=x.copy(), y=y.copy(),
                 angle=angle, speed=np.hypot(sim.vx[soil], sim.vy[soil]), dx=dx)
 
 
-def deposit_end(x, dx):
-    """L_inf: the end of the deposit, where its thickness falls below RUNOUT_THICKNESS (module doc)."""
-    return deposit_front(x, dx * dx, thickness=RUNOUT_THICKNESS, bin_width=RUNOUT_BIN)
-
-
 def runout(run, l0=L0):
-    """Normalised runout (L_inf - L0)/L0 of a run."""
-    return (deposit_end(run["x"], run["dx"]) - l0) / l0
+    """Normalised runout (L_inf - L0)/L0 of a run, L_inf the end of the deposit (deposit_front's
+    defaults: thinner than 1 mm over 1 cm bins, module doc), as in bench --soil."""
+    return (deposit_front(run["x"], run["dx"] ** 2) - l0) / l0
 
 
 @pytest.fixture(scope="module")
