@@ -656,11 +656,11 @@ static inline __attribute__((always_inline)) void kick_one(const struct sim *s, 
     out[3] = nt == 2 ? -tau2 * d3 / a->m : 0.0;
 }
 
-void coupling_seepage_kick(struct sim *s, const double *vx, const double *vy, double tau, double tau2)
+void coupling_seepage_kick(struct sim *s, const double *vx, const double *vy, const double *ax, const double *ay,
+                           double tau, double tau2)
 {
     struct coupling_seepage *c = s->seep;
     const long nall = s->n + s->n_ghost, n = s->n;
-    const double *ax = s->ax, *ay = s->ay;
     for (int m = 0; m < 4; m++) memset(c->dv[m], 0, (size_t)n * sizeof(double));
     /* v* = v + tau a of every real slot, once (a pair's other side is always a real slot) */
 #pragma omp parallel for schedule(static)
@@ -680,6 +680,18 @@ void coupling_seepage_kick(struct sim *s, const double *vx, const double *vy, do
         if (tau2 > 0.0) kick_one(s, c, k, tau, tau2, out, 2);
         else kick_one(s, c, k, tau, 0.0, out, 1);
         for (int m = 0; m < 4; m++) c->dv[m][d->idx] = out[m];
+    }
+}
+
+void coupling_seepage_view_moved(struct sim *s)
+{
+    struct seep_view *w = &s->seep->view[SEEP_VIEW_SOIL_LOOP];
+    const long nv = w->pre[s->n + s->n_ghost];
+#pragma omp parallel for schedule(static)
+    for (long v = 0; v < nv; v++) {
+        const struct pair_data *d = &s->pd[w->rec[v].k];
+        w->rec[v].x = d->x;
+        w->rec[v].y = d->y;
     }
 }
 

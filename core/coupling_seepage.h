@@ -53,9 +53,14 @@ void coupling_seepage_soil(struct sim *s);
  * coupling_seepage_water and _soil set, bitwise (a checkpoint's rebuild, sim_restore_coupling). */
 void coupling_seepage_coefficients(struct sim *s);
 
-/* Implicit drag over a kick: from slot velocities (vx, vy) + tau a, the velocity change of
- * every real water and soil slot into dvh; with tau2 > 0 also over tau2 into dvp. */
-void coupling_seepage_kick(struct sim *s, const double *vx, const double *vy, double tau, double tau2);
+/* Implicit drag over a kick: from slot velocities (vx, vy) + tau (ax, ay), the velocity change
+ * of every real water and soil slot into dvh; with tau2 > 0 also over tau2 into dvp. */
+void coupling_seepage_kick(struct sim *s, const double *vx, const double *vy, const double *ax, const double *ay,
+                           double tau, double tau2);
+
+/* The soil loop's view takes the current positions of its records (pd), after a soil substep
+ * moved them (soil_sph_substep_rates). */
+void coupling_seepage_view_moved(struct sim *s);
 
 /* Velocity changes of the last coupling_seepage_kick (NULL without coupling). */
 const double *coupling_seepage_dv(const struct sim *s, int which);

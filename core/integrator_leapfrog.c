@@ -23,6 +23,10 @@
  * a; each kick adds the velocity change of its backward-Euler pair solve (v + tau a in, the
  * drag's dv out), so the step is not limited by the permeability.  The first kick also gives the
  * drag-corrected predicted velocity v^n + dt a^n + dv(dt) for the rate evaluation.
+ *
+ * Multi-rate stepping (params.soil_substeps = k > 1, coupled scenes): the water and the
+ * coupling step at the water's limits, the soil's own forces and stress at k substeps inside
+ * each step (one_step_substeps), so the soil's elastic-wave limit binds dt / k only.
  */
 #include <math.h>
 #include <stdio.h>
@@ -36,6 +40,34 @@
 #include "emitter.h"
 #include "rigid_body.h"
 #include "coupling_seepage.h"
+
+/* Multi-rate stepping: weight of the newest af in the soil's reference force fbar (an
+ * exponential mean over ~1 / SUBSTEP_FILTER steps, one_step_substeps). */
+#define SUBSTEP_FILTER 0.1
+
+/* Multi-rate stepping: af = the soil's own acceleration (soil_sph_rates), before the coupling
+ * adds to it. */
+static void keep_soil_acceleration(struct sim *s)
+{
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < s->n; i++) {
+        const int soil = s->type[i] == SPH_SOIL;
+        s->afx[i] = soil ? s->ax[i] : 0.0;
+        s->afy[i] = soil ? s->ay[i] : 0.0;
+    }
+}
+
+/* Multi-rate stepping at the step's end: the second outer kick's acceleration, the water's a and
+ * the soil's a - af + fbar (its coupling share and the step's reference force, kax until now). */
+static void split_kick_acceleration(struct sim *s)
+{
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < s->n; i++) {
+        const int soil = s->type[i] == SPH_SOIL;
+        s->kax[i] = soil ? s->ax[i] - s->afx[i] + s->kax[i] : s->ax[i];
+        s->kay[i] = soil ? s->ay[i] - s->afy[i] + s->kay[i] : s->ay[i];
+    }
+}
 
 /* Evaluate rates at the current (predicted) state: ghosts, cells, density, pressure, forces. */
 static int evaluate_rates(struct sim *s)
@@ -69,6 +101,7 @@ static int evaluate_rates(struct sim *s)
     if (s->seep) coupling_seepage_water(s);
     if (s->seep) coupling_seepage_walls_for_soil(s);
     if (s->par.soil && (rc = soil_sph_rates(s))) return rc;
+    if (s->afx) keep_soil_acceleration(s);
     if (s->seep) coupling_seepage_soil(s);
     return 0;
 }
@@ -108,6 +141,7 @@ static double stability_limit(const struct sim *s, double amax, double *lim)
     /* a fixed AV length: its viscosity nu = alpha c_p l / 8 (2D), limit 0.125 h^2 / nu */
     if (s->n_soil > 0 && p->soil_av_alpha > 0.0 && p->soil_av_length > 0.0)
         lim[3] = fmin(lim[3], p->h * p->h / (p->soil_av_alpha * s->soil_cp * p->soil_av_length));
+    if (s->afx) lim[3] *= p->soil_substeps; /* multi-rate: the soil's limit binds the substep */
     return p->cfl * fmin(fmin(lim[0], lim[3]), fmin(lim[1], lim[2]));
 }
 
@@ -134,24 +168,28 @@ static int kick_and_check(struct sim *s, double half)
 {
     const long n = s->n;
     const int cont = s->par.density_mode == SPH_DENSITY_CONTINUITY;
+    /* multi-rate: the outer kick with kax; the soil's own forces, density and stress were
+     * kicked in the substeps, and its vxh holds its velocity after them */
+    const int mr = s->afx != NULL;
+    const double *kx = mr ? s->kax : s->ax, *ky = mr ? s->kay : s->ay;
     const double inv_rho0 = 1.0 / s->par.rho0;
     const int drive = s->par.soil && s->par.soil_drive;
     double rho_err = 0.0, v2max = 0.0, a2max = 0.0, ek = 0.0, ep = 0.0, ep_lo = 0.0;
     long nonfinite = 0;
     const int energy = s->par.max_energy_gain > 0.0;
     const double *g = s->par.gravity, *lo = s->par.domain_lo;
-    if (s->seep && half > 0.0) coupling_seepage_kick(s, s->vxh, s->vyh, half, 0.0);
+    if (s->seep && half > 0.0) coupling_seepage_kick(s, s->vxh, s->vyh, kx, ky, half, 0.0);
     const double *dvx = coupling_seepage_dv(s, 0), *dvy = coupling_seepage_dv(s, 1);
-    if (half > 0.0 && s->n_soil > 0) soil_sph_kick_stress(s, half, 0); /* before the checks read it */
+    if (half > 0.0 && s->n_soil > 0 && !mr) soil_sph_kick_stress(s, half, 0); /* before the checks read it */
 #pragma omp parallel for schedule(static, 64) reduction(max : rho_err, v2max, a2max) \
     reduction(+ : nonfinite, ek, ep, ep_lo)
     for (long i = 0; i < n; i++) {
         const int t = s->type[i];
         if (t != SPH_FLUID && t != SPH_SOIL) continue;
         if (half > 0.0) {
-            s->vx[i] = s->vxh[i] + half * s->ax[i] + (dvx ? dvx[i] : 0.0);
-            s->vy[i] = s->vyh[i] + half * s->ay[i] + (dvy ? dvy[i] : 0.0);
-            if (cont) s->rho[i] = s->rhoh[i] + half * s->drho[i];
+            s->vx[i] = s->vxh[i] + half * kx[i] + (dvx ? dvx[i] : 0.0);
+            s->vy[i] = s->vyh[i] + half * ky[i] + (dvy ? dvy[i] : 0.0);
+            if (cont && !(mr && t == SPH_SOIL)) s->rho[i] = s->rhoh[i] + half * s->drho[i];
         }
         if (t == SPH_SOIL && drive) soil_sph_drive(s, i);
         /* soil: finite state only (its density is not checked against rho0; driven
@@ -216,7 +254,10 @@ static int kick_drift(struct sim *s, double dt)
     const double tol = 0.5 * s->par.dx; /* the first wall layer sits dx/2 beyond the domain */
     const int drive = s->par.soil && s->par.soil_drive;
     long first_out = -1;
-    if (s->seep) coupling_seepage_kick(s, s->vx, s->vy, half, dt); /* drag over dt/2 and dt */
+    const int mr = s->afx != NULL;
+    /* drag over dt/2 and dt; multi-rate too with the whole a, so that the relative velocity it
+     * predicts includes the soil's own forces of the substeps (the steady state is Darcy's) */
+    if (s->seep) coupling_seepage_kick(s, s->vx, s->vy, s->ax, s->ay, half, dt);
     const double *dhx = coupling_seepage_dv(s, 0), *dhy = coupling_seepage_dv(s, 1);
     const double *dpx = coupling_seepage_dv(s, 2), *dpy = coupling_seepage_dv(s, 3);
 #pragma omp parallel for schedule(static, 64) reduction(max : first_out)
@@ -225,6 +266,16 @@ static int kick_drift(struct sim *s, double dt)
         if (t != SPH_FLUID && t != SPH_SOIL) continue;
         const int driven = t == SPH_SOIL && drive, xs = xsph && t == SPH_FLUID; /* no XSPH for soil */
         const double cx = dhx ? dhx[i] : 0.0, cy = dhy ? dhy[i] : 0.0;
+        if (mr && t == SPH_SOIL) { /* multi-rate: the outer half kick; the soil moves in the substeps */
+            /* the reference force: the last step's (kax - the coupling share), filtered */
+            const double bx = s->kax[i] - (s->ax[i] - s->afx[i]), by = s->kay[i] - (s->ay[i] - s->afy[i]);
+            const double fx = bx + SUBSTEP_FILTER * (s->afx[i] - bx), fy = by + SUBSTEP_FILTER * (s->afy[i] - by);
+            s->vx[i] += half * (s->ax[i] - s->afx[i] + fx) + cx;
+            s->vy[i] += half * (s->ay[i] - s->afy[i] + fy) + cy;
+            s->kax[i] = fx; /* the substeps apply af - fbar */
+            s->kay[i] = fy;
+            continue;
+        }
         double vhx = driven ? s->par.soil_shear_rate * s->y[i] : s->vx[i] + half * s->ax[i] + cx;
         double vhy = driven ? 0.0 : s->vy[i] + half * s->ay[i] + cy;
         s->vxh[i] = vhx;
@@ -246,7 +297,7 @@ static int kick_drift(struct sim *s, double dt)
         }
         if (driven) soil_sph_drive(s, i);
     }
-    if (s->n_soil > 0) soil_sph_kick_stress(s, half, 1);
+    if (s->n_soil > 0 && !mr) soil_sph_kick_stress(s, half, 1);
     if (first_out >= 0) {
         long i = first_out;
         return sim_error(s, SPH_EUNSTABLE,
@@ -331,6 +382,8 @@ int sph_prepare(struct sim *s)
     if (!rc) rc = init_grid(s);
     if (!rc) rc = reorder(s);
     if (!rc) rc = evaluate_rates(s);
+    if (!rc && s->afx) memcpy(s->kax, s->ax, (size_t)s->n * sizeof(double)); /* fbar = af at the start */
+    if (!rc && s->afx) memcpy(s->kay, s->ay, (size_t)s->n * sizeof(double));
     if (!rc) rc = kick_and_check(s, 0.0);
     if (rc) return rc;
     double lim[4];
@@ -346,8 +399,111 @@ int sph_prepare(struct sim *s)
     return 0;
 }
 
+/* Multi-rate stepping, one soil substep of length d: half kick with the soil's own af, drift,
+ * prediction of v, rho and stress for the rate evaluation (as kick_drift does for one step). */
+static int soil_substep_drift(struct sim *s, double d)
+{
+    const long n = s->n;
+    const double half = 0.5 * d, *lo = s->par.domain_lo, *hi = s->par.domain_hi, tol = 0.5 * s->par.dx;
+    long first_out = -1;
+#pragma omp parallel for schedule(static, 64) reduction(max : first_out)
+    for (long i = 0; i < n; i++) {
+        if (s->type[i] != SPH_SOIL) continue;
+        const double fx = s->afx[i] - s->kax[i], fy = s->afy[i] - s->kay[i];
+        const double vhx = s->vx[i] + half * fx, vhy = s->vy[i] + half * fy;
+        s->vxh[i] = vhx;
+        s->vyh[i] = vhy;
+        const double x = s->x[i] + d * vhx, y = s->y[i] + d * vhy;
+        s->x[i] = x;
+        s->y[i] = y;
+        if (!(x >= lo[0] - tol && x <= hi[0] + tol && y >= lo[1] - tol && y <= hi[1] + tol) && i > first_out)
+            first_out = i;
+        s->vx[i] = vhx + half * fx;
+        s->vy[i] = vhy + half * fy;
+        s->rhoh[i] = s->rho[i] + half * s->drho[i];
+        s->rho[i] = s->rhoh[i] + half * s->drho[i];
+    }
+    soil_sph_kick_stress(s, half, 1);
+    if (first_out >= 0) {
+        long i = first_out;
+        return sim_error(s, SPH_EUNSTABLE,
+                         "unstable: soil particle id %d left the domain at (%g, %g), v = (%g, %g) at t = %g s, step %ld",
+                         s->id[i], s->x[i], s->y[i], s->vx[i], s->vy[i], s->t, s->step + 1);
+    }
+    return 0;
+}
+
+/* Multi-rate stepping: the second half kick of a soil substep with the new af - fbar. */
+static void soil_substep_kick(struct sim *s, double half)
+{
+#pragma omp parallel for schedule(static, 64)
+    for (long i = 0; i < s->n; i++) {
+        if (s->type[i] != SPH_SOIL) continue;
+        s->vx[i] = s->vxh[i] + half * (s->afx[i] - s->kax[i]);
+        s->vy[i] = s->vyh[i] + half * (s->afy[i] - s->kay[i]);
+        s->rho[i] = s->rhoh[i] + half * s->drho[i];
+    }
+    soil_sph_kick_stress(s, half, 0);
+}
+
+
+/* One step of multi-rate stepping (params.soil_substeps = k > 1), the impulse form of r-RESPA
+ * (Tuckerman, Berne & Martyna 1992, J. Chem. Phys. 97:1990) with the soil's force split as
+ * a = [a - af + fbar] + [af - fbar], af its own forces (stress, artificial viscosity and stress,
+ * walls, gravity) and fbar a reference of them, constant over the step:
+ *   outer half kick dt/2 with the first part (water: all its forces; soil: its coupling share
+ *   + fbar), the drag solved implicitly over it; the water drifts dt;
+ *   k soil substeps d = dt / k: kick-drift-kick with af - fbar and the soil's stress and density,
+ *   the rates re-evaluated on the records of the last full evaluation (soil_sph_substep_rates);
+ *   the last substep's rates are the full evaluation at the step's end;
+ *   outer half kick dt/2 with the new coupling share + fbar, and the drag.
+ * Whatever fbar, the soil gets dt/2 (a_0 + a_1) of its coupling share and the substeps' integral
+ * of af.  fbar sets what the impulses carry: with fbar = 0 (the plain impulse split) the substeps
+ * swing a soil at rest under balanced forces by dt/2 |af| every step, and the D-P return turns
+ * the swing into creep (a column under upward seepage settled 0.3 dx in 1 s); with fbar = af at
+ * the step's start the impulses carry af's grid-scale elastic ringing, sampled at dt, which
+ * resonates once dt nears half its period (+-8 % in the effective stress of a column at rest, E
+ * = 10 MPa).  So fbar is af averaged over the last ~1 / SUBSTEP_FILTER steps: the balance of a
+ * soil at rest, without its fast part.  The water's and the coupling's forces are evaluated once
+ * per step, at the water's limits. */
+static int one_step_substeps(struct sim *s, double dt)
+{
+    const int k = s->par.soil_substeps;
+    const double d = dt / k;
+    int rc = kick_drift(s, dt);
+    for (int j = 1; j <= k && !rc; j++) {
+        rc = soil_substep_drift(s, d);
+        if (!rc && j < k) {
+            rc = soil_sph_substep_rates(s, d);
+            if (!rc) keep_soil_acceleration(s);
+            if (!rc) soil_substep_kick(s, 0.5 * d);
+        }
+    }
+    if (rc) return rc;
+    if ((s->par.n_emitters > 0 || s->par.n_outflows > 0) && (rc = emitter_step(s, dt))) return rc;
+    s->t += dt;
+    s->step++;
+    s->dt_prev = dt;
+    if (s->step % s->par.reorder_every == 0 && (rc = reorder(s))) return rc;
+    if ((rc = evaluate_rates(s))) return rc;
+    soil_substep_kick(s, 0.5 * d);
+    split_kick_acceleration(s);
+    const long n = s->n;
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; i++) /* the outer kick starts from the soil's velocity after the substeps */
+        if (s->type[i] == SPH_SOIL) {
+            s->vxh[i] = s->vx[i];
+            s->vyh[i] = s->vy[i];
+        }
+    if ((rc = kick_and_check(s, 0.5 * dt))) return rc;
+    if (s->probe_acc) probes_accumulate(s, dt);
+    s->dt = s->par.dt_fixed > 0.0 ? s->par.dt_fixed : sph_dt_limit(s);
+    return 0;
+}
+
 static int one_step(struct sim *s, double dt)
 {
+    if (s->afx) return one_step_substeps(s, dt);
     int rc = kick_drift(s, dt);
     if (rc) return rc;
     if (s->par.n_bodies > 0) rigid_body_move(s, dt); /* prescribed rigid motion, rigid_body.c */

@@ -109,6 +109,10 @@ static int field_table(struct sim *s, struct sim_field *f)
     F(gamma_max, sizeof(double), 1, "gamma_max", 0);
     F(body, sizeof(int), 1, "body", 1);
     F(rho_rates, sizeof(double), 1, NULL, 0);
+    F(afx, sizeof(double), 1, NULL, 0);
+    F(afy, sizeof(double), 1, NULL, 0);
+    F(kax, sizeof(double), 1, NULL, 0);
+    F(kay, sizeof(double), 1, NULL, 0);
 #undef F
     return k;
 }
@@ -133,6 +137,8 @@ static int field_wanted(const struct sim *s, void **ptr)
         return s->with_wall_normals;
     if (ptr == (void **)&s->body) return s->par.n_bodies > 0;
     if (ptr == (void **)&s->rho_rates) return s->par.seepage;
+    if (ptr == (void **)&s->afx || ptr == (void **)&s->afy || ptr == (void **)&s->kax || ptr == (void **)&s->kay)
+        return s->par.seepage && s->par.soil_substeps > 1;
     void **soil[] = { (void **)&s->sxx, (void **)&s->syy, (void **)&s->szz, (void **)&s->sxy,
                       (void **)&s->sxxh, (void **)&s->syyh, (void **)&s->szzh, (void **)&s->sxyh,
                       (void **)&s->dsxx, (void **)&s->dsyy, (void **)&s->dszz, (void **)&s->dsxy,
@@ -320,12 +326,28 @@ static int check_seepage_params(struct sim *s, const struct sph_params *p)
     return 0;
 }
 
+/* Multi-rate stepping: a coupled scene's soil substeps. */
+static int check_substep_params(struct sim *s, const struct sph_params *p)
+{
+    const char *fn = "sph_configure";
+    if (p->soil_substeps < 0 || p->soil_substeps > 16)
+        return sim_error(s, SPH_EINVAL, "%s: soil_substeps = %d must lie in 0..16", fn, p->soil_substeps);
+    if (p->soil_substeps > 1 && p->n_bodies > 0)
+        return sim_error(s, SPH_EINVAL, "%s: soil_substeps = %d with rigid bodies is not implemented (the substeps "
+                         "do not move the body's wall records)", fn, p->soil_substeps);
+    if (p->soil_substeps > 1 && !p->seepage)
+        return sim_error(s, SPH_EINVAL, "%s: soil_substeps = %d needs a coupled water-soil scene (seepage = 1); a "
+                         "scene of one phase has one time-step limit", fn, p->soil_substeps);
+    return 0;
+}
+
 int sph_configure(struct sim *s, const struct sph_params *p)
 {
     if (s->n > 0) return sim_error(s, SPH_ESTATE, "sph_configure: call before sph_alloc_particles");
     int rc = check_params(s, p);
     if (!rc) rc = check_soil_params(s, p);
     if (!rc) rc = check_seepage_params(s, p);
+    if (!rc) rc = check_substep_params(s, p);
     if (rc) return rc;
     s->par = *p;
     s->tait_b = p->rho0 * p->c0 * p->c0 / p->gamma; /* B = rho0 c0^2 / gamma */

@@ -79,6 +79,9 @@ struct sim {
     double *dexx, *deyy, *dexy;         /* strain rate [s-1] */
     double *wxy;                        /* spin (dvx/dy - dvy/dx) / 2 of the last rates [s-1] */
     double *gamma_max;                  /* max shear strain sqrt((exx-eyy)^2 + (2 exy)^2) [1] */
+    /* multi-rate stepping (allocated only with par.soil_substeps > 1; integrator_leapfrog.c) */
+    double *afx, *afy;       /* soil: acceleration of its own forces (soil_sph_rates) [m s-2] */
+    double *kax, *kay;       /* acceleration of the outer kicks: water a, soil a - af [m s-2] */
     /* rigid bodies (allocated only with par.n_bodies > 0; rigid_body.c) */
     struct rigid_body *bodies;          /* par.n_bodies bodies: velocity, width, displacement */
     int *body;                          /* per particle: body 1..n_bodies of a wall particle, 0 none */

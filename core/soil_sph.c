@@ -404,6 +404,49 @@ int soil_sph_rates(struct sim *s)
     return 0;
 }
 
+/* One soil substep (params.soil_substeps, integrator_leapfrog.c): the pair records of the last
+ * full rate evaluation take the moved soil particles, and the soil rates are evaluated again
+ * over the same cells.  In a substep d a particle moves by d |v|, far less than a cell (the
+ * support 2h); a pair that enters the support in it is found if its cells are adjacent, and one
+ * that is not would have r within d |v| of 2h, where W and grad W vanish.  Ghost records move
+ * with their source (a mirror negates the component it reflects) and take its velocity, density
+ * and stress as boundary_ghosts_sync does.  Water and wall records are not read or moved (sim.c
+ * refuses rigid bodies with substeps). */
+int soil_sph_substep_rates(struct sim *s, double d)
+{
+    const long nall = s->n + s->n_ghost, n = s->n;
+    struct pair_data *pd = s->pd;
+#pragma omp parallel for schedule(static, 256)
+    for (long k = 0; k < nall; k++) {
+        struct pair_data *q = &pd[k];
+        if (q->type != SPH_SOIL) continue;
+        const long j = q->idx;
+        if (j < n) {
+            q->x = s->x[j];
+            q->y = s->y[j];
+            q->vx = s->vx[j];
+            q->vy = s->vy[j];
+            q->rho = s->rho[j];
+            continue;
+        }
+        const long src = s->ghost_src[j - n]; /* a ghost: its source's displacement of this substep */
+        const int f = s->ghost_flip[j - n];
+        const double sx = (f & 1) ? -1.0 : 1.0, sy = (f & 2) ? -1.0 : 1.0;
+        q->x = s->x[j] = q->x + sx * d * s->vxh[src];
+        q->y = s->y[j] = q->y + sy * d * s->vyh[src];
+        q->vx = s->vx[j] = sx * s->vx[src];
+        q->vy = s->vy[j] = sy * s->vy[src];
+        q->rho = s->rho[j] = s->rho[src];
+        s->sxx[j] = s->sxx[src]; /* a mirror copies the normal stresses and negates the shear */
+        s->syy[j] = s->syy[src];
+        s->szz[j] = s->szz[src];
+        s->sxy[j] = ((f & 1) ^ (f >> 1)) ? -s->sxy[src] : s->sxy[src];
+    }
+    coupling_seepage_view_moved(s);
+    coupling_seepage_walls_for_soil(s); /* screens are walls again (coupling_seepage_soil undid it) */
+    return soil_sph_rates(s);
+}
+
 /* The arrays the stress kick reads and writes. */
 struct kick_arrays {
     const int *type;

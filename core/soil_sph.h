@@ -12,6 +12,10 @@ struct sim;
  * (needs the pair records of fluid_wcsph_pack and synced ghosts). */
 int soil_sph_rates(struct sim *s);
 
+/* The soil rates of a substep d of multi-rate stepping: the records of the last rate
+ * evaluation (fluid_wcsph_pack, coupled scenes only) take the soil's moved state first. */
+int soil_sph_substep_rates(struct sim *s, double d);
+
 /* Stress half step of every soil particle: to = from + half dsigma/dt, then the D-P return
  * corrections (tension cracking, scaling back); with to_half first sigma^{n+1/2} from sigma^n.
  * Also the mean pressure, the accumulated strain and gamma_max.  One vectorised pass. */

@@ -194,3 +194,37 @@ def test_defaults_filled_when_absent():
     # and the engine gets h = h_factor dx
     sim = scoursph.Simulation(raw)
     assert sim.params["h"] == pytest.approx(1.2 * 0.05)
+
+
+@pytest.mark.parametrize("value, why", [(4, "water and soil"), (0, "minimum"), (17, "maximum"), (2.5, "integer")])
+def test_soil_substeps_refused_where_they_do_not_apply(tmp_path, value, why):
+    """time.soil_substeps: an integer 1..16, and more than 1 only in a scene with water and soil
+    (the tank is water only)."""
+    msg = assert_rejected(tmp_path, mutated(lambda c: c["time"].update(soil_substeps=value)), "time", "soil_substeps")
+    assert why in msg, msg
+
+
+def test_soil_substeps_refused_with_rigid_bodies(tmp_path):
+    """Multi-rate stepping does not move rigid bodies' wall particles in its substeps: refused,
+    in the config and in the C core (which names the parameter)."""
+    from scenes import footing_scene
+    cfg = footing_scene(end=0.01, interval=0.002)
+    cfg["time"]["soil_substeps"] = 2
+    with pytest.raises(ConfigError, match="soil_substeps.*rigid bodies"):
+        scoursph.Simulation(cfg)
+    from scoursph import _core
+    ffi, lib = _core.ffi, _core.lib
+    s = ffi.gc(lib.sph_create(), lib.sph_destroy)
+    p = ffi.new("struct sph_params *")
+    lib.sph_params_default(p)
+    p.soil, p.seepage, p.soil_E, p.soil_nu, p.soil_rho = 1, 1, 1e7, 0.3, 1500.0
+    p.seepage_porosity, p.seepage_k, p.n_bodies, p.soil_substeps = 0.5, 1e-3, 1, 4
+    assert lib.sph_configure(s, p) == lib.SPH_EINVAL
+    assert b"soil_substeps" in ffi.string(lib.sph_errmsg(s)) and b"rigid bodies" in ffi.string(lib.sph_errmsg(s))
+    p.n_bodies, p.seepage = 0, 0
+    assert lib.sph_configure(s, p) == lib.SPH_EINVAL
+    assert b"seepage" in ffi.string(lib.sph_errmsg(s))
+    p.seepage, p.soil_substeps = 1, 17
+    assert lib.sph_configure(s, p) == lib.SPH_EINVAL
+    p.soil_substeps = 16
+    assert lib.sph_configure(s, p) == 0

@@ -58,9 +58,15 @@ def seepage_heave():
     return scoursph.load_config(DAM_BREAK_YAML.parent / "validation" / "seepage_heave.yaml")
 
 
+def seepage_heave_substeps():
+    # the same with a stiff soil stepped at 4 substeps per water step (multi-rate stepping)
+    return scoursph.load_config(DAM_BREAK_YAML.parent / "validation" / "seepage_heave.yaml",
+                                ["materials.soil.young_modulus=1.0e+7", "time.soil_substeps=4"])
+
+
 @pytest.mark.parametrize("scene, steps, vmin", [(dam_break, 300, 0.1), (periodic_summation, 300, 0.1),
-                                               (seepage_heave, 300, 0.01)],
-                         ids=["dam_break", "periodic_summation", "seepage"])
+                                               (seepage_heave, 300, 0.01), (seepage_heave_substeps, 300, 0.01)],
+                         ids=["dam_break", "periodic_summation", "seepage", "seepage_substeps"])
 def test_one_and_two_threads_agree_bitwise(restore_threads, scene, steps, vmin):
     one = run_with(1, scene(), steps)
     two = run_with(2, scene(), steps)

@@ -212,6 +212,7 @@ SCOUR_DEFAULTS = dict(
     land_length=0.2,             # landside basin length beyond the mound toe [m]
     reservoir_feed=0.002,        # inflow feeding the seaside reservoir, the excess spills [m2 s-1]
     sound_speed=25.0,            # water c0 [m s-1] (~10 x the jet's impact speed)
+    soil_substeps=1,             # soil substeps per water step (multi-rate stepping, time.soil_substeps)
     soil=dict(density=2008.0, porosity=0.5, permeability=dict(value=0.1, unit="cm/s"), friction_angle=38.0,
               cohesion=0.0, dilatancy_angle=0.0, young_modulus=10e6, poisson_ratio=0.3,
               artificial_viscosity=dict(alpha=0.1, beta=0.1)),
@@ -344,6 +345,7 @@ def scour_scene(case: dict) -> dict:
         gauges=gauges,
         walls=dict(left=dict(type="free_slip"), right=dict(type="free_slip"), bottom=dict(type="no_slip"),
                    top=dict(type="open")),
-        time=dict(end=float(spec["seepage_time"]) + float(spec["overflow_time"])),
+        time=dict(end=float(spec["seepage_time"]) + float(spec["overflow_time"]),
+                  soil_substeps=int(spec["soil_substeps"])),
         output=dict(interval=0.05),
     )

@@ -462,6 +462,12 @@ def is_closed(cfg) -> bool:
 def build_scene(cfg) -> tuple[dict, dict]:
     """Engine parameters and particle arrays of a resolved config."""
     dx = cfg["particles"]["spacing"]
+    if cfg["time"].get("soil_substeps", 1) > 1 and cfg.get("bodies"):
+        raise ConfigError(f"time.soil_substeps: {cfg['time']['soil_substeps']} substeps with rigid bodies are not "
+                          "implemented (the substeps do not move the bodies' wall particles)")
+    if cfg["time"].get("soil_substeps", 1) > 1 and not is_seepage(cfg):
+        raise ConfigError(f"time.soil_substeps: {cfg['time']['soil_substeps']} substeps need a scene with water "
+                          "and soil (seepage); a scene of one phase has one time-step limit")
     w = _water(cfg)
     c0 = sound_speed(cfg) if has_water(cfg) else 1.0   # no water: the sound limit is not used
     ps = ParticleSet()
@@ -481,6 +487,7 @@ def build_scene(cfg) -> tuple[dict, dict]:
         p_background=w["background_pressure"], nu=w["viscosity"], av_alpha=av["alpha"], av_beta=av["beta"],
         xsph_eps=w["xsph"], gravity=[g[0] + bf[0], g[1] + bf[1], 0.0],
         density_mode=DENSITY_CODE[cfg["density"]], cfl=cfg["time"]["cfl"], dt_fixed=cfg["time"].get("dt", 0.0),
+        soil_substeps=cfg["time"].get("soil_substeps", 1),
         domain_lo=list(cfg["domain"]["lo"]) + [0.0], domain_hi=list(cfg["domain"]["hi"]) + [1.0],
         side_lo=[SIDE_CODE[walls["left"]["type"]], SIDE_CODE[walls["bottom"]["type"]], 0],
         side_hi=[SIDE_CODE[walls["right"]["type"]], SIDE_CODE[walls["top"]["type"]], 0],

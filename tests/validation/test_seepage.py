@@ -35,11 +35,15 @@ DARCY_T_END, DARCY_EVERY, DARCY_FROM = 6.0, 0.1, 1.0
 def darcy(request):
     """One falling-head run per permeability: time series of the Darcy flux and the hydraulic
     gradient at the middle section and of the head difference between the two gauges."""
-    k_cm_s = request.param
+    return darcy_run(request.param)
+
+
+def darcy_run(k_cm_s, overrides=(), t_end=DARCY_T_END):
+    """The falling-head run of the darcy fixture: (k [m/s], rows of t, q, i, dh every 0.1 s)."""
     sim = scoursph.Simulation(CONFIG / "validation" / "seepage_darcy.yaml",
-                              overrides=[f"materials.soil.permeability.value={k_cm_s}"])
+                              overrides=[f"materials.soil.permeability.value={k_cm_s}", *overrides])
     rows = []
-    for t in np.arange(DARCY_EVERY, DARCY_T_END + 1e-9, DARCY_EVERY):
+    for t in np.arange(DARCY_EVERY, t_end + 1e-9, DARCY_EVERY):
         sim.advance_to(t)
         r = seepage.permeameter(sim)
         rows.append((sim.time, r["q"], r["i"], r["dh"]))
@@ -116,7 +120,7 @@ def test_still_water_effective_stress_and_rest(k_cm_s):
 L_HEAVE, RIGHT_LEVEL = 0.1, 0.30
 
 
-def heave_run(i_ratio, t_end=1.0):
+def heave_run(i_ratio, t_end=1.0, overrides=()):
     """Upward seepage with the reservoir level set for an imposed gradient dh / L = i_ratio i_c.
     Returns (times, surface rise, soil gradient at mid-depth, s'_yy at mid-depth, s'_yy of the top
     layer, rise of the bottom layer, imposed dh / (L i_c) from the reservoir level) every 0.1 s;
@@ -124,7 +128,7 @@ def heave_run(i_ratio, t_end=1.0):
     level = RIGHT_LEVEL + i_ratio * I_C * L_HEAVE
     sim = scoursph.Simulation(CONFIG / "validation" / "seepage_heave.yaml", overrides=[
         f"blocks.5.hi=[0.15, {level}]", f"blocks.0.water_level={level}", f"blocks.2.water_level={level}",
-        f"blocks.3.water_level=[{RIGHT_LEVEL}, {level}]"])
+        f"blocks.3.water_level=[{RIGHT_LEVEL}, {level}]", *overrides])
     soil = sim.type == 3
     top_ids, bot_ids = sim.id[soil & (sim.y > 0.22 - DX)], sim.id[soil & (sim.y < 0.12 + DX)]
     y_top0, y_bot0 = sim.y[np.isin(sim.id, top_ids)].mean(), sim.y[np.isin(sim.id, bot_ids)].mean()

@@ -351,6 +351,16 @@ properties:
       end: {type: number, exclusiveMinimum: 0, description: "end time [s]"}
       cfl: {type: number, exclusiveMinimum: 0, maximum: 4, default: 1.0, description: "multiplier on the CFL limits [1]"}
       dt: {type: number, exclusiveMinimum: 0, description: "fixed time step [s]; checked against the stability limit"}
+      soil_substeps:
+        type: integer
+        minimum: 1
+        maximum: 16
+        default: 1
+        description: >-
+          multi-rate stepping of a scene with water and soil (seepage): the water and the coupling
+          step at the water's limits, the soil's own forces and stress at this many substeps inside
+          each step, so the soil's elastic-wave limit binds the substep only (r-RESPA); 1 steps
+          everything together
   output:
     type: object
     additionalProperties: false
