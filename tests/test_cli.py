@@ -174,3 +174,25 @@ def test_soil_bench_keeps_the_fastest_of_its_repeats(tmp_path):
     assert row["water"]["particle_steps_per_s"] == max(row["water_all"])
     r = run_cli("bench", "--soil", "--repeat", "0", "--json", tmp_path / "bench.json")
     assert r.returncode == 2 and "--repeat" in r.stderr, r.stderr
+
+
+def test_scour_bench_times_both_steppings(tmp_path):
+    """bench --scour at a coarse spacing and a short window: one row per substep count and
+    thread count, particle-steps/s = particles x steps / wall, the case's wall time from the
+    simulated rate, the substeps' speed-up against the single-rate row; and through the CLI."""
+    from scoursph.bench_scour import format_scour_table, run_scour_bench
+
+    res = run_scour_bench(spacing=0.01, threads=[1], window=0.004, jet_start=0.002, repeat=1)
+    one, four = res["timing"]
+    assert (one["soil_substeps"], four["soil_substeps"]) == (1, 4)
+    for r in (one, four):
+        assert r["status"] == "ok" and r["sim_time"] == pytest.approx(0.004)
+        assert r["particle_steps_per_s"] == pytest.approx(r["particles"] * r["steps"] / r["wall_s"])
+        assert r["case_wall_s"] == pytest.approx(3.0 * r["wall_s"] / r["sim_time"])
+    assert four["steps"] < one["steps"]          # the outer step is the water's, longer
+    assert four["speedup"] == pytest.approx(one["wall_s"] / four["wall_s"])
+    assert "speed-up" in format_scour_table(res)
+    with pytest.raises(ValueError, match="jet_start"):
+        run_scour_bench(window=0.01, jet_start=0.02)
+    r = run_cli("bench", "--scour", "--repeat", "0", "--json", tmp_path / "bench.json")
+    assert r.returncode == 2 and "--repeat" in r.stderr, r.stderr

@@ -212,7 +212,9 @@ SCOUR_DEFAULTS = dict(
     land_length=0.2,             # landside basin length beyond the mound toe [m]
     reservoir_feed=0.002,        # inflow feeding the seaside reservoir, the excess spills [m2 s-1]
     sound_speed=25.0,            # water c0 [m s-1] (~10 x the jet's impact speed)
-    soil_substeps=1,             # soil substeps per water step (multi-rate stepping, time.soil_substeps)
+    soil_substeps=4,             # soil substeps per water step (multi-rate stepping, time.soil_substeps):
+                                 # the soil's P-wave limit 0.25 h / c_p (c_p = 94 m/s at E = 10 MPa) is
+                                 # 1 / 3.8 of the water's 0.25 h / c0, so with 4 the water's binds
     soil=dict(density=2008.0, porosity=0.5, permeability=dict(value=0.1, unit="cm/s"), friction_angle=38.0,
               cohesion=0.0, dilatancy_angle=0.0, young_modulus=10e6, poisson_ratio=0.3,
               artificial_viscosity=dict(alpha=0.1, beta=0.1)),

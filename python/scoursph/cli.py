@@ -150,6 +150,18 @@ def _run(args):
 def cmd_bench(args) -> int:
     from . import bench
 
+    if args.scour:
+        from . import bench_scour
+        if args.repeat < 1:
+            print(f"error: --repeat must be >= 1, got {args.repeat}", file=sys.stderr)
+            return 2
+        result = bench_scour.run_scour_bench(threads=args.threads, repeat=args.repeat,
+                                             log=lambda m: print(m, file=sys.stderr, flush=True),
+                                             **({"spacing": args.scour_dx} if args.scour_dx else {}))
+        print(bench_scour.format_scour_table(result))
+        out = bench.write_json(result, args.json.replace("bench.json", "bench_scour.json"))
+        print(f"json: {out}")
+        return 0
     if args.soil:
         from . import bench_soil
         if args.repeat < 1:
@@ -216,8 +228,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="the soil benchmark instead: granular collapse at dx and dx/2 (timing vs water at the "
                         "same size, runout vs 1.2 a); JSON next to --json as bench_soil.json")
     b.add_argument("--soil-dx", type=float, metavar="M", help="--soil: the coarser spacing (default 0.0025)")
+    b.add_argument("--scour", action="store_true",
+                   help="the scour-case benchmark instead: B1 at dx = 5 mm with 1 and 4 soil substeps, the "
+                        "wall time of a whole case at that speed; JSON next to --json as bench_scour.json")
+    b.add_argument("--scour-dx", type=float, metavar="M", help="--scour: the spacing (default 0.005)")
     b.add_argument("--repeat", type=int, default=3, metavar="N",
-                   help="--soil: time each soil and water run N times, interleaved, and keep the fastest (default 3)")
+                   help="--soil, --scour: time each run N times, interleaved, and keep the fastest (default 3)")
     b.add_argument("--no-seepage", action="store_true", help="skip the coupled Darcy permeameter runs")
     b.set_defaults(func=cmd_bench)
     return ap
