@@ -361,14 +361,26 @@ static void stress_rate_range(const struct soil_dp *m, const int *restrict type,
     }
 }
 
+/* Whether [b, e) holds a soil particle (the passes skip chunks of water and walls: the cell
+ * order keeps the mound's particles together). */
+static int chunk_has_soil(const int *type, long b, long e)
+{
+    int any = 0;
+    for (long i = b; i < e; i++) any |= type[i] == SPH_SOIL;
+    return any;
+}
+
 static void soil_stress_rates(struct sim *s)
 {
     const long n = s->n;
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b < n; b += SOIL_PASS_CHUNK)
-        stress_rate_range(&s->soil_m, s->type + b, s->sxx + b, s->syy + b, s->szz + b, s->sxy + b, s->dexx + b,
-                          s->deyy + b, s->dexy + b, s->wxy + b, s->dsxx + b, s->dsyy + b, s->dszz + b,
-                          s->dsxy + b, n - b > SOIL_PASS_CHUNK ? SOIL_PASS_CHUNK : n - b);
+    for (long b = 0; b < n; b += SOIL_PASS_CHUNK) {
+        const long m = n - b > SOIL_PASS_CHUNK ? SOIL_PASS_CHUNK : n - b;
+        if (chunk_has_soil(s->type, b, b + m))
+            stress_rate_range(&s->soil_m, s->type + b, s->sxx + b, s->syy + b, s->szz + b, s->sxy + b, s->dexx + b,
+                              s->deyy + b, s->dexy + b, s->wxy + b, s->dsxx + b, s->dsyy + b, s->dszz + b,
+                              s->dsxy + b, m);
+    }
 }
 
 int soil_sph_rates(struct sim *s)
@@ -509,8 +521,10 @@ void soil_sph_kick_stress(struct sim *s, double half, int to_half)
 {
     const long n = s->n;
 #pragma omp parallel for schedule(static)
-    for (long b = 0; b < n; b += SOIL_PASS_CHUNK)
-        kick_stress_range(s, b, n - b > SOIL_PASS_CHUNK ? b + SOIL_PASS_CHUNK : n, half, to_half);
+    for (long b = 0; b < n; b += SOIL_PASS_CHUNK) {
+        const long e = n - b > SOIL_PASS_CHUNK ? b + SOIL_PASS_CHUNK : n;
+        if (chunk_has_soil(s->type, b, e)) kick_stress_range(s, b, e, half, to_half);
+    }
 }
 
 void soil_sph_pressure(struct sim *s)

@@ -194,19 +194,19 @@ def _scour():
     return cfg
 
 
-def _scour_substeps():
-    """The same with 4 soil substeps per step (multi-rate stepping: the reference force of the
-    substeps rides in the checkpoint)."""
+def _scour_single_rate():
+    """The same stepped at one rate (scour.soil_substeps = 1; the shipped 4 substeps carry their
+    reference force in the checkpoint)."""
     cfg = _scour()
-    cfg["scour"]["soil_substeps"] = 4
+    cfg["scour"]["soil_substeps"] = 1
     return cfg
 
 
 @pytest.mark.parametrize("make, every, stop", [(_jet, 200, 700), (_footing, 30, 100), (_seepage, 40, 130),
-                                               (_seepage_averaged, 40, 130), (_scour, 150, 620),
-                                               (_scour_substeps, 50, 170)],
+                                               (_seepage_averaged, 40, 130), (_scour, 50, 170),
+                                               (_scour_single_rate, 150, 620)],
                          ids=["emitter_outflow", "rigid_body", "coupling", "coupling_probe_average",
-                              "scour_overflow", "scour_substeps"])
+                              "scour_overflow", "scour_single_rate"])
 def test_resume_with_emitters_bodies_and_coupling_is_bitwise(tmp_path, make, every, stop):
     """Emitter travel and counts, outflow counts, body displacement (checkpoint scalars), the
     coupling's state and the /bodies and /probes series all continue as if never stopped."""
