@@ -399,8 +399,9 @@ int sph_prepare(struct sim *s)
     return 0;
 }
 
-/* Multi-rate stepping, one soil substep of length d: half kick with the soil's own af, drift,
- * prediction of v, rho and stress for the rate evaluation (as kick_drift does for one step). */
+/* Multi-rate stepping, one soil substep of length d: half kick with af - fbar (fbar in kax),
+ * drift, prediction of v, rho and stress for the rate evaluation (as kick_drift does for one
+ * step). */
 static int soil_substep_drift(struct sim *s, double d)
 {
     const long n = s->n;
@@ -445,7 +446,6 @@ static void soil_substep_kick(struct sim *s, double half)
     }
     soil_sph_kick_stress(s, half, 0);
 }
-
 
 /* One step of multi-rate stepping (params.soil_substeps = k > 1), the impulse form of r-RESPA
  * (Tuckerman, Berne & Martyna 1992, J. Chem. Phys. 97:1990) with the soil's force split as
