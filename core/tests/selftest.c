@@ -775,11 +775,14 @@ static void test_emitter(void)
 
 /* Saturated soil under water (seepage coupling), periodic in x on a no-slip wall, with a screen
  * row in the water and an outflow box at the top: pair lists, porosity, pressure share, implicit
- * drag kicks, screen type swap, particle removal and the porosity output under the sanitizers. */
-static void test_seepage(const char *dir)
+ * drag kicks, screen type swap, particle removal and the porosity output under the sanitizers.
+ * With substeps > 1 the same on a stiff soil in multi-rate stepping (the substeps' record
+ * refresh, periodic soil ghosts included). */
+static void test_seepage(const char *dir, int substeps)
 {
     struct sph_params p;
     sph_params_default(&p);
+    p.soil_substeps = substeps;
     const int nx = 12, ns = 6, nwat = 5, nw = 3;
     p.dx = 0.01;
     p.h = 0.012;
@@ -789,7 +792,7 @@ static void test_seepage(const char *dir)
     p.domain_hi[1] = (ns + nwat + 2) * p.dx;
     p.side_lo[0] = p.side_hi[0] = SPH_SIDE_PERIODIC;
     p.soil = 1;
-    p.soil_E = 5e5; p.soil_nu = 0.3; p.soil_phi = 30.0; p.soil_c = 0.0; p.soil_psi = 0.0;
+    p.soil_E = substeps > 1 ? 1e7 : 5e5; p.soil_nu = 0.3; p.soil_phi = 30.0; p.soil_c = 0.0; p.soil_psi = 0.0;
     p.soil_rho = 1608.0; p.soil_av_alpha = 0.1;
     p.seepage = 1; p.seepage_porosity = 0.4; p.seepage_k = 1e-4;
     p.n_outflows = 1;
@@ -829,20 +832,21 @@ static void test_seepage(const char *dir)
     }
     long n0 = sph_count(s);
     char path[600];
-    snprintf(path, sizeof path, "%s/seepage.h5", dir);
+    snprintf(path, sizeof path, "%s/seepage%d.h5", dir, substeps);
     if (!rc) rc = sph_output_open(s, path, "", NULL);
     if (!rc) rc = sph_step(s, 60);
     if (!rc) rc = sph_output_frame(s);
     if (!rc) rc = sph_output_close(s, "completed");
-    CHECK(rc == 0, "seepage: run failed (%d): %s", rc, sph_errmsg(s));
+    CHECK(rc == 0, "seepage (%d substeps): run failed (%d): %s", substeps, rc, sph_errmsg(s));
     CHECK(rc == 0 && sph_field_f64(s, "porosity") != NULL, "seepage: no porosity field");
     CHECK(rc == 0 && sph_count(s) < n0, "seepage: the outflow removed nothing (%ld of %ld left)", sph_count(s), n0);
     struct sph_diag dg;
     sph_diagnostics(s, &dg);
-    CHECK(rc == 0 && dg.max_speed < 0.2, "seepage: layer reached |v| = %g m/s", dg.max_speed);
+    CHECK(rc == 0 && dg.max_speed < 0.2, "seepage (%d substeps): layer reached |v| = %g m/s", substeps,
+          dg.max_speed);
     sph_destroy(s);
     remove(path);
-    snprintf(path, sizeof path, "%s/seepage.xdmf", dir);
+    snprintf(path, sizeof path, "%s/seepage%d.xdmf", dir, substeps);
     remove(path);
 }
 
@@ -871,7 +875,8 @@ int main(void)
     test_soil(dir);
     test_body(dir);
     test_emitter();
-    test_seepage(dir);
+    test_seepage(dir, 1);
+    test_seepage(dir, 4);
     rmdir(dir);
     printf("selftest: %d passed, %d failed (threads %d)\n", n_pass, n_fail, sph_set_threads(0));
     return n_fail ? 1 : 0;
