@@ -2,7 +2,7 @@
 water and the coupling step at the water's limits and the soil's own forces and stress at k
 substeps inside each step.  The coupling's checks of test_seepage.py (Darcy, Terzaghi's effective
 stress and critical gradient) are run again with 4 substeps against the same references and
-tolerances, on a stiff soil (E = 10 MPa, the scour cases'), whose P-wave speed c_p = 86 m/s is 4.3
+tolerances, on a stiff soil (E = 10 MPa, the scour cases'), whose P-wave speed c_p = 91 m/s is 4.6
 times the water's c0 = 20 m/s: without substeps the soil's limit 0.25 h / c_p would set the step,
 with them the water's 0.25 h / c0 does (checked).  The scour case B1 compares the steady seepage
 gradients of its start-up with and without substeps.
