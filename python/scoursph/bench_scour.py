@@ -17,15 +17,11 @@ import datetime as _dt
 from typing import Callable, Sequence
 
 from .bench import _find, _load_average, _machine, timed_advance
+from .bench_soil import _best
 from .breakwater import SCOUR_DEFAULTS
 from .simulation import Simulation, set_threads
 
 CASE_SECONDS = SCOUR_DEFAULTS["seepage_time"] + SCOUR_DEFAULTS["overflow_time"]
-
-
-def _best(rows: list) -> dict:
-    ok = [r for r in rows if r["particle_steps_per_s"]]
-    return dict(max(ok, key=lambda r: r["particle_steps_per_s"]) if ok else rows[0], repeats=len(rows))
 
 
 def run_scour_bench(case: str = "B1", spacing: float = 0.005, substeps: Sequence[int] = (1, 4),

@@ -150,28 +150,23 @@ def _run(args):
 def cmd_bench(args) -> int:
     from . import bench
 
-    if args.scour:
-        from . import bench_scour
+    if args.scour or args.soil:
         if args.repeat < 1:
             print(f"error: --repeat must be >= 1, got {args.repeat}", file=sys.stderr)
             return 2
-        result = bench_scour.run_scour_bench(threads=args.threads, repeat=args.repeat,
-                                             log=lambda m: print(m, file=sys.stderr, flush=True),
-                                             **({"spacing": args.scour_dx} if args.scour_dx else {}))
-        print(bench_scour.format_scour_table(result))
-        out = bench.write_json(result, args.json.replace("bench.json", "bench_scour.json"))
-        print(f"json: {out}")
-        return 0
-    if args.soil:
-        from . import bench_soil
-        if args.repeat < 1:
-            print(f"error: --repeat must be >= 1, got {args.repeat}", file=sys.stderr)
-            return 2
-        result = bench_soil.run_soil_bench(threads=args.threads, repeat=args.repeat,
-                                           log=lambda m: print(m, file=sys.stderr, flush=True),
-                                           **({"spacings": [args.soil_dx, args.soil_dx / 2]} if args.soil_dx else {}))
-        print(bench_soil.format_soil_table(result))
-        out = bench.write_json(result, args.json.replace("bench.json", "bench_soil.json"))
+        log = lambda m: print(m, file=sys.stderr, flush=True)  # noqa: E731
+        if args.scour:
+            from . import bench_scour
+            result = bench_scour.run_scour_bench(threads=args.threads, repeat=args.repeat, log=log,
+                                                 **({"spacing": args.scour_dx} if args.scour_dx else {}))
+            table, name = bench_scour.format_scour_table(result), "bench_scour.json"
+        else:
+            from . import bench_soil
+            result = bench_soil.run_soil_bench(threads=args.threads, repeat=args.repeat, log=log,
+                                               **({"spacings": [args.soil_dx, args.soil_dx / 2]} if args.soil_dx else {}))
+            table, name = bench_soil.format_soil_table(result), "bench_soil.json"
+        print(table)
+        out = bench.write_json(result, args.json.replace("bench.json", name))
         print(f"json: {out}")
         return 0
     try:
