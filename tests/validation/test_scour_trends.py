@@ -136,9 +136,9 @@ def test_landside_level_is_held_during_the_overtopping(runs):
 JET_NOISE = ("(i_y)_max at dx = 0.01 m is the jet's pressure swing at CH3 (+-0.3 between frames): A reads "
              "0.514 against B1's 0.294 (0.152 and 0.266 without substeps)")
 GRADIENT_CM = ("not reproduced at dx = 0.01 m: C and D read (i_y)_max 0.353 and 0.383 against B1's "
-               "0.294 (the jet's pressure over the one-particle raised layer reaches CH3)")
-SEEPAGE_CM = ("at dx = 0.01 m the steady i_y of C is 0.123 and of D 0.135 against B1's 0.129: within the "
-              "0.02 noise, so the lengthened seepage path is not resolved")
+               "0.294 (the jet's pressure over the one-particle raised layer reaches CH3); for D the steady "
+               "seepage alone exceeds B1's in the Laplace solution of the mound (0.155 against 0.102, "
+               "test_scour_seepage.py)")
 SD_MACHINE = ("SD_max at dx = 0.01 m is a single event that lands a particle apart between runs: B2 2.27 "
               "against B1 3.24 cm here, 3.22 against 2.34 without substeps, and 2.28 against 2.34 on another "
               "machine; not strict (README, 'Run to run')")
@@ -173,10 +173,10 @@ def test_upward_gradient_is_lower_without_head_or_with_countermeasures(runs, cas
     lower(runs, "i_y_max", case, "B1")
 
 
-@pytest.mark.parametrize("case", ["A", pytest.param("C", marks=xfail(SEEPAGE_CM)),
-                                  pytest.param("D", marks=xfail(SEEPAGE_CM))])
-def test_steady_seepage_gradient_is_lower_without_head_or_with_countermeasures(runs, case):
-    """The same ordering of i_y in the steady seepage before the overtopping (no jet), where
-    it is the seepage's own: the head difference drives it, the raised layer and the sheet pile
-    lengthen the seepage path."""
-    lower(runs, "i_y_seepage", case, "B1")
+def test_steady_seepage_gradient_is_lower_without_head(runs):
+    """i_y in the steady seepage before the overtopping (no jet), where it is the seepage's own:
+    without the head difference it is lower.  The countermeasures are not checked here: the
+    Laplace solution of the mound (test_scour_seepage.py, at 5 mm) gives the raised layer 7 %
+    less than B1 (0.095 against 0.102, below this module's 0.02 noise) and the sheet pile 52 %
+    more (0.155), since the seepage turns up round the pile's tip at CH2."""
+    lower(runs, "i_y_seepage", "A", "B1")

@@ -1,0 +1,152 @@
+"""Steady seepage through the breakwater mound of the scour scenes (config/scour, scoursph.breakwater)
+against an independent reference: the finite-volume Laplace solution of the same geometry
+(tests/validation/mound_seepage_reference.py).  Its solver is the sheet-pile validation's
+(checked there against the conformal-mapping closed form) generalised to polygons; it reproduces
+that solver on the sheet-pile layer to round-off (tested below).
+
+The SPH runs are the shipped cases A (h = 0), B1 (h = 5 cm) and D (B1's head with the widened,
+raised shoulder and the sheet pile) at the study's spacing dx = 5 mm, without the overtopping
+jet (scour.overflow_flux = 0), through the seepage start-up only.  Their probe gradients, mean
+over the last 0.2 s before the (absent) overtopping, are compared with the Laplace gradients at
+the measured level difference (the head field is linear in it):
+
+* i_x (CH1 - CH2, 5 cm apart along the mound) within 5 % (measured -0.1 % and -1.3 %);
+* i_y (CH2 - CH3, 3 cm apart vertically) is the small difference of two pore pressures of order
+  1 kPa, so it carries the SPH error of the hydrostatic pore pressure: case A, with no head
+  difference, reads i_y = 0.011 where Laplace (and hydrostatics) give 0, i.e. the still pore
+  water's pressure gradient is 1.1 % above rho g.  The free water of the landside basin reads
+  the same +1 % (0.003-0.017 between frames at 5 mm), so it is the weakly compressible water's
+  hydrostatic discretisation error, not the coupling's (the still-water validation of the
+  coupling allows 5 % in the effective stress).  So A's |i_y| is held below 0.015, and the
+  seepage part i_y - i_y(A) of B1 and D within 5 % of Laplace (measured +1.0 % and -0.5 %).
+
+What this settles for the trend checks (test_scour_trends.py): in this geometry the sheet pile
+raises the steady upward gradient under the shoulder (Laplace 0.155 against B1's 0.102: the flow
+turns up round the pile's tip at CH2's depth 3 cm landward of it, though the pile cuts the total
+seepage by 39 %), and the raised layer lowers it by only 7 % (0.095).  The three runs take
+about 4 min of CI on two workers of one thread each.
+"""
+import json
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from scoursph.breakwater import Breakwater
+from scoursph.scour import scour_dataset
+
+from .mound_seepage_reference import LaplaceMound, LaplaceSeepage
+from .reference import CONFIG
+from .sheetpile_reference import LaplaceSheetPile
+
+DX = 0.005
+# run: (case, seepage start-up [s]); A's pore pressure settles in 0.3 s, B1's and D's in 0.55 s
+RUNS = {"B1": ("B1", 0.7), "D": ("D", 0.7), "A": ("A", 0.45)}
+CELL = 0.001                    # Laplace cells: the gradients change < 0.3 % from 1 to 0.5 mm
+
+
+def box(x0, x1, y0, y1):
+    return np.array([[x0, y0], [x1, y0], [x1, y1], [x0, y1]])
+
+
+def test_solver_reproduces_the_sheet_pile_reference():
+    """On the sheet-pile layer (no-flux sides as solid walls, the pile a solid block through the
+    surface) the polygon solver gives the sheet-pile solver's head field and flow to round-off."""
+    L, T, x0, x1, d, cell = 0.4, 0.12, 0.19, 0.21, 0.03, 0.0025
+    ref = LaplaceSheetPile(L, T, x0, x1, d, h_up=1.0, h_down=0.0, cell=cell)
+    lap = LaplaceSeepage([box(0.0, L, 0.0, T)],
+                         [box(x0, x1, T - d, T + 0.1), box(-0.1, 0.0, 0.0, 1.0), box(L, L + 0.1, 0.0, 1.0)],
+                         lambda X, Y: np.where(X < 0.5 * (x0 + x1), 1.0, 0.0), cell=cell)
+    h = lap.h[2:2 + ref.nx, :ref.ny].T            # the polygon grid has two more cells at each side
+    assert np.array_equal(np.isfinite(h), ref.active)
+    assert np.nanmax(np.abs(h - ref.h)) < 1e-10
+    q_in, q_out = lap.flow()
+    assert q_in == pytest.approx(ref.flow(), rel=1e-9) and q_out == pytest.approx(q_in, rel=1e-9)
+
+
+@pytest.mark.parametrize("case,countermeasure,head", [("A", "none", 0.0), ("B1", "none", 0.05),
+                                                      ("D", "widen_raise_sheetpile", 0.05)])
+def test_laplace_mound_is_balanced_and_converged(case, countermeasure, head):
+    """Inflow equals outflow; no head difference gives no gradient; halving the cells moves the
+    probe gradients by < 2 % (measured 0.01-1.5 %; from 1 to 0.5 mm < 0.3 %)."""
+    bw = Breakwater(x_toe=0.15, countermeasure=countermeasure)
+    fine, coarse = (LaplaceMound(bw, 0.175 + head, 0.175, cell=c) for c in (CELL, 2 * CELL))
+    q_in, q_out = fine.flow()
+    assert q_out == pytest.approx(q_in, rel=1e-8, abs=1e-9)   # round-off of ~1e3 faces at heads ~0.2 m
+    g, gc = fine.gradients(), coarse.gradients()
+    for var in ("i_x", "i_y"):
+        if head == 0.0:
+            assert abs(g[var]) < 1e-9
+        else:
+            assert gc[var] == pytest.approx(g[var], rel=0.02), (var, g[var], gc[var])
+
+
+@pytest.fixture(scope="module")
+def runs(tmp_path_factory):
+    out = tmp_path_factory.mktemp("scour_seepage")
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+
+    def run(name):
+        case, t_seep = RUNS[name]
+        log = out / f"{name}.log"
+        with open(log, "w") as f:
+            r = subprocess.run([sys.executable, "-m", "scoursph", "run", str(CONFIG / "scour" / f"{case}.yaml"),
+                                "--out", str(out / name), "--threads", "1", "--set", f"scour.spacing={DX}",
+                                "--set", "scour.overflow_flux=0", "--set", f"scour.seepage_time={t_seep}",
+                                "--set", "scour.overflow_time=0.05"], stdout=f, stderr=subprocess.STDOUT,
+                               env=env, stdin=subprocess.DEVNULL, timeout=1800)
+        assert r.returncode == 0, log.read_text()[-2000:]
+        ds = scour_dataset(out / name / f"scour_{case}.h5")
+        assert ds.attrs["status"] == "completed", name
+        return name, ds
+
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        res = dict(pool.map(run, RUNS))
+    return res
+
+
+def steady(ds, var):
+    """Mean of var over the last 0.2 s of the seepage start-up."""
+    return float(ds[var].sel(time=slice(-0.2 - 1e-9, 0.0)).mean())
+
+
+def laplace(ds):
+    """Laplace gradients of the run's geometry at its measured level difference."""
+    bw = Breakwater(**json.loads(ds.attrs["breakwater"]))
+    dh = steady(ds, "level_difference")
+    return LaplaceMound(bw, 0.175 + dh, 0.175, cell=CELL).gradients(), dh
+
+
+@pytest.fixture(scope="module")
+def compared(runs):
+    rows = {}
+    for name, ds in runs.items():
+        lap, dh = laplace(ds)
+        rows[name] = dict(dh=dh, i_x=steady(ds, "i_x"), i_y=steady(ds, "i_y"), lap_x=lap["i_x"], lap_y=lap["i_y"])
+    off = rows["A"]["i_y"]
+    print("\nsteady seepage at dx = 5 mm against Laplace (i_y seepage part = i_y - i_y(A)):\n" + "\n".join(
+        f"  {c:>2}: dh {100 * r['dh']:.2f} cm  i_x {r['i_x']:.4f} / {r['lap_x']:.4f}  "
+        f"i_y {r['i_y']:.4f}, seepage part {r['i_y'] - off:.4f} / {r['lap_y']:.4f}" for c, r in rows.items()))
+    return rows
+
+
+def test_no_head_difference_gives_only_the_hydrostatic_error(compared):
+    """A: i_y is the SPH pore pressure's hydrostatic error, |i_y| < 0.015 (measured 0.0114)."""
+    a = compared["A"]
+    assert abs(a["i_y"]) < 0.015 and abs(a["i_x"]) < 0.015, a
+
+
+@pytest.mark.parametrize("case", ["B1", "D"])
+def test_horizontal_gradient_against_laplace(compared, case):
+    r = compared[case]
+    assert r["i_x"] == pytest.approx(r["lap_x"], rel=0.05), r
+
+
+@pytest.mark.parametrize("case", ["B1", "D"])
+def test_upward_gradient_against_laplace(compared, case):
+    """The seepage part of i_y (i_y less A's hydrostatic error) within 5 % of Laplace."""
+    r = compared[case]
+    assert r["i_y"] - compared["A"]["i_y"] == pytest.approx(r["lap_y"], rel=0.05), r
