@@ -99,7 +99,8 @@ struct coupling_seepage {
     int nbuf;
     long view_cap;            /* slots of the views' arrays (at least nall + 1) */
     struct seep_view view[SEEP_NVIEW]; /* records of one kind in record order (build_views) */
-    double kfac;              /* gamma_w / k [kg m-3 s-1] */
+    double kfac;              /* gamma_w / k of this evaluation [kg m-3 s-1] (set_kfac) */
+    double kfac_base;         /* gamma_w / k with the configured k */
     double vs_frac;           /* solid volume per soil mass (1 - n) / rho_s0 [m3 kg-1] */
     double soil_wall_mass;    /* wall mass seen by the soil per wall mass, rho_s0 / rho0 [1] */
 };
@@ -111,7 +112,8 @@ int coupling_seepage_init(struct sim *s)
     const struct sph_params *p = &s->par;
     double g = sqrt(p->gravity[0] * p->gravity[0] + p->gravity[1] * p->gravity[1]);
     double gamma_w = p->rho0 * (g > 0.0 ? g : SEEP_G_STD);             /* gamma_w = rho_w g */
-    c->kfac = gamma_w / p->seepage_k;                                 /* f / q */
+    c->kfac_base = gamma_w / p->seepage_k;                            /* f / q */
+    c->kfac = c->kfac_base;
     c->vs_frac = (1.0 - p->seepage_porosity) / p->soil_rho;
     c->soil_wall_mass = p->soil_rho / p->rho0;
     s->seep = c;
@@ -454,6 +456,8 @@ int coupling_seepage_pairs(struct sim *s)
 {
     struct coupling_seepage *c = s->seep;
     const long nall = s->n + s->n_ghost;
+    const double f = s->par.seepage_k_startup_factor;
+    c->kfac = (f > 1.0 && s->t < s->par.seepage_k_startup_end) ? c->kfac_base / f : c->kfac_base;
     int rc = reserve(s, c, nall), bad = 0;
     if (rc) return rc;
     struct kernel_cubic kc;

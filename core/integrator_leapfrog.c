@@ -243,7 +243,23 @@ static int kick_and_check(struct sim *s, double half)
     return 0;
 }
 
-/* First kick, drift (with XSPH), periodic wrap, domain check, prediction of v and rho. */
+/* A free-slip side is a symmetry plane, so a particle that has crossed one by more than tol
+ * (dx/2: no ghost holds it back there) is the mirror image of one coming in: it is reflected,
+ * position and velocity.  Only past tol, where the run used to stop, so a run that stays inside
+ * is unchanged; open sides still stop it (kick_drift). */
+static inline void reflect_at_mirror_sides(const struct sim *s, double *x, double *y, double *vx, double *vy,
+                                           double tol)
+{
+    const double *lo = s->par.domain_lo, *hi = s->par.domain_hi;
+    double *c[2] = {x, y}, *v[2] = {vx, vy};
+    for (int a = 0; a < 2; a++) {
+        if (s->par.side_lo[a] == SPH_SIDE_FREE_SLIP && *c[a] < lo[a] - tol) { *c[a] = 2.0 * lo[a] - *c[a]; *v[a] = -*v[a]; }
+        if (s->par.side_hi[a] == SPH_SIDE_FREE_SLIP && *c[a] > hi[a] + tol) { *c[a] = 2.0 * hi[a] - *c[a]; *v[a] = -*v[a]; }
+    }
+}
+
+/* First kick, drift (with XSPH), periodic wrap, reflection at free-slip sides, domain check,
+ * prediction of v and rho. */
 static int kick_drift(struct sim *s, double dt)
 {
     const long n = s->n;
@@ -278,12 +294,13 @@ static int kick_drift(struct sim *s, double dt)
         }
         double vhx = driven ? s->par.soil_shear_rate * s->y[i] : s->vx[i] + half * s->ax[i] + cx;
         double vhy = driven ? 0.0 : s->vy[i] + half * s->ay[i] + cy;
-        s->vxh[i] = vhx;
-        s->vyh[i] = vhy;
         double x = s->x[i] + dt * (vhx + (xs ? s->xsx[i] : 0.0));
         double y = s->y[i] + dt * (vhy + (xs ? s->xsy[i] : 0.0));
         if (per_x) { if (x >= hi[0]) x -= hi[0] - lo[0]; else if (x < lo[0]) x += hi[0] - lo[0]; }
         if (per_y) { if (y >= hi[1]) y -= hi[1] - lo[1]; else if (y < lo[1]) y += hi[1] - lo[1]; }
+        reflect_at_mirror_sides(s, &x, &y, &vhx, &vhy, tol);
+        s->vxh[i] = vhx;
+        s->vyh[i] = vhy;
         s->x[i] = x;
         s->y[i] = y;
         if (!(x >= lo[0] - tol && x <= hi[0] + tol && y >= lo[1] - tol && y <= hi[1] + tol) && i > first_out)
@@ -411,10 +428,11 @@ static int soil_substep_drift(struct sim *s, double d)
     for (long i = 0; i < n; i++) {
         if (s->type[i] != SPH_SOIL) continue;
         const double fx = s->afx[i] - s->kax[i], fy = s->afy[i] - s->kay[i];
-        const double vhx = s->vx[i] + half * fx, vhy = s->vy[i] + half * fy;
+        double vhx = s->vx[i] + half * fx, vhy = s->vy[i] + half * fy;
+        double x = s->x[i] + d * vhx, y = s->y[i] + d * vhy;
+        reflect_at_mirror_sides(s, &x, &y, &vhx, &vhy, tol);
         s->vxh[i] = vhx;
         s->vyh[i] = vhy;
-        const double x = s->x[i] + d * vhx, y = s->y[i] + d * vhy;
         s->x[i] = x;
         s->y[i] = y;
         if (!(x >= lo[0] - tol && x <= hi[0] + tol && y >= lo[1] - tol && y <= hi[1] + tol) && i > first_out)

@@ -195,6 +195,8 @@ static int write_params(hid_t file, const struct sph_params *p)
     if (p->seepage) {
         rc |= write_num_attr(file, "seepage_porosity", D, &p->seepage_porosity, 1);
         rc |= write_num_attr(file, "seepage_k", D, &p->seepage_k, 1);
+        rc |= write_num_attr(file, "seepage_k_startup_factor", D, &p->seepage_k_startup_factor, 1);
+        rc |= write_num_attr(file, "seepage_k_startup_end", D, &p->seepage_k_startup_end, 1);
         rc |= write_num_attr(file, "water_body_force", D, p->water_body_force, 3);
     }
     return rc;

@@ -105,6 +105,11 @@ struct sph_params {
     int seepage;              /* 1: the scene has water and soil that interact (needs soil = 1) */
     double seepage_porosity;  /* porosity n of the soil [1] in (0, 1) */
     double seepage_k;         /* hydraulic conductivity (permeability) k [m s-1] > 0 */
+    /* A faster seepage start-up: k x seepage_k_startup_factor while t < seepage_k_startup_end.
+     * The steady head field of a uniform k does not depend on k; the pore pressure's diffusion
+     * time goes as 1/k.  Factor 0 or 1, or end 0: k throughout. */
+    double seepage_k_startup_factor; /* >= 1, or 0 [1] */
+    double seepage_k_startup_end;    /* [s] >= 0 */
     double water_body_force[3]; /* extra acceleration of the water only [m s-2] (seepage drive) */
     /* Multi-rate stepping of coupled scenes (integrator_leapfrog.c): 0 or 1 steps everything at
      * one step; k > 1 steps the water and the coupling at the outer step dt and the soil's own

@@ -318,6 +318,13 @@ static int check_seepage_params(struct sim *s, const struct sph_params *p)
         return sim_error(s, SPH_EINVAL, "%s: seepage_porosity = %g must lie in (0, 1)", fn, p->seepage_porosity);
     if (!(p->seepage_k > 0 && isfinite(p->seepage_k)))
         return sim_error(s, SPH_EINVAL, "%s: seepage_k = %g m/s must be > 0", fn, p->seepage_k);
+    if (!(isfinite(p->seepage_k_startup_factor) && (p->seepage_k_startup_factor == 0.0 ||
+                                                    p->seepage_k_startup_factor >= 1.0)))
+        return sim_error(s, SPH_EINVAL, "%s: seepage_k_startup_factor = %g must be 0 (none) or >= 1", fn,
+                         p->seepage_k_startup_factor);
+    if (!(isfinite(p->seepage_k_startup_end) && p->seepage_k_startup_end >= 0.0))
+        return sim_error(s, SPH_EINVAL, "%s: seepage_k_startup_end = %g s must be >= 0", fn,
+                         p->seepage_k_startup_end);
     for (int a = 0; a < 3; a++)
         if (!isfinite(p->water_body_force[a]))
             return sim_error(s, SPH_EINVAL, "%s: water_body_force[%d] = %g must be finite", fn, a,

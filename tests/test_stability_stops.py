@@ -41,3 +41,34 @@ def test_open_scenes_are_not_held_to_the_energy_bound():
     assert not is_closed(lid.config) and lid.params["max_energy_gain"] == 0.0
     off = scoursph.Simulation(CONFIG / "dam_break.yaml", ["stop.max_energy_gain=0"])
     assert off.params["max_energy_gain"] == 0.0
+
+
+def _drop_past_the_left_side(left):
+    """A drop of two particles without gravity, put 0.4 dx beyond the left side (where no mirror
+    ghost is made) and moving out at 1 m/s: it crosses dx/2 within ~1 ms."""
+    sim = scoursph.Simulation(dict(
+        name="drop", domain=dict(lo=[0.0, 0.0], hi=[0.2, 0.2]), particles=dict(spacing=0.01), gravity=[0.0, 0.0],
+        materials=dict(water=dict(density=1000.0, sound_speed=20.0)),
+        blocks=[dict(name="drop", material="water", shape="rectangle", lo=[0.08, 0.09], hi=[0.09, 0.11])],
+        walls=dict(left=dict(type=left), right=dict(type="free_slip"), bottom=dict(type="free_slip"),
+                   top=dict(type="free_slip")),
+        time=dict(end=0.02), output=dict(interval=0.02)))
+    lib = scoursph._core.lib
+    x, vx = lib.sph_field_f64(sim._sim, b"x"), lib.sph_field_f64(sim._sim, b"vx")
+    for i in range(sim.n):
+        x[i] = -0.004
+        vx[i] = -1.0
+    return sim
+
+
+def test_a_particle_through_a_free_slip_side_is_reflected():
+    """A free-slip side is a symmetry plane: a particle that crosses it past dx/2 (where no
+    mirror ghost holds it back) is reflected, position and velocity (integrator_leapfrog.c,
+    reflect_at_mirror_sides); through an open side the run stops, naming the particle."""
+    sim = _drop_past_the_left_side("free_slip")
+    assert sim.field("x").min() < 0.0
+    sim.advance_to(0.02)                      # past -dx/2 within ~1 ms, then 19 mm back in
+    x, vx = sim.field("x"), sim.field("vx")
+    assert (x > 0.0).all() and (vx > 0.5).all(), (x, vx)
+    with pytest.raises(SimulationUnstable, match="left the domain"):
+        _drop_past_the_left_side("open").advance_to(0.02)

@@ -443,8 +443,10 @@ def seepage_params(cfg) -> dict:
     if not is_seepage(cfg):
         return dict(seepage=0)
     bw = cfg["materials"]["water"].get("body_force", [0.0, 0.0])
+    startup = cfg["materials"]["soil"]["permeability"].get("startup", dict(factor=1.0, end=0.0))
     return dict(seepage=1, seepage_porosity=cfg["materials"]["soil"]["porosity"],
-                seepage_k=permeability_m_per_s(cfg), water_body_force=[bw[0], bw[1], 0.0])
+                seepage_k=permeability_m_per_s(cfg), water_body_force=[bw[0], bw[1], 0.0],
+                seepage_k_startup_factor=float(startup["factor"]), seepage_k_startup_end=float(startup["end"]))
 
 
 def is_closed(cfg) -> bool:

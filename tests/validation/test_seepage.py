@@ -81,6 +81,20 @@ def test_falling_head_decays_as_predicted(darcy):
     assert rate == pytest.approx(2.0 * k / L_SOIL, rel=0.10), rate / (2.0 * k / L_SOIL)
 
 
+def test_startup_permeability_is_raised_then_restored():
+    """materials.soil.permeability.startup {factor: 5, end: 0.7 s} on the permeameter at k =
+    0.1 cm/s: Darcy's law with 5 k before end and with k after it (the engine's k switches at
+    the evaluation at t >= end), each within the Darcy check's 5 %, over 0.2-0.6 s and 0.9-1.5 s
+    (the flux settles to each k within 0.1 s; measured 4.96-5.02 k and 1.01-1.03 k)."""
+    k, r = darcy_run(0.1, overrides=["materials.soil.permeability.startup.factor=5",
+                                     "materials.soil.permeability.startup.end=0.7"], t_end=1.5)
+    ratio = r[:, 1] / r[:, 2] / k
+    before = (r[:, 0] > 0.15) & (r[:, 0] < 0.65)
+    after = r[:, 0] > 0.85
+    assert np.all(np.abs(ratio[before] / 5.0 - 1.0) < 0.05), ratio
+    assert np.all(np.abs(ratio[after] - 1.0) < 0.05), ratio
+
+
 # ---------------------------------------------------------------------------------------------
 # Still water over soil (config/validation/seepage_still_water.yaml): soil 0 < y < 0.2
 

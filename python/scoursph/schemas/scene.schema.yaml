@@ -123,6 +123,19 @@ properties:
             properties:
               value: {type: number, exclusiveMinimum: 0, description: "k in the given unit"}
               unit: {enum: ["m/s", "cm/s"], description: "unit of value"}
+              startup:
+                description: >
+                  a faster seepage start-up: k x factor until the time end [s], then k.  A uniform
+                  k's steady head field does not depend on k and the pore pressure settles in a
+                  time that goes as 1/k, so the start-up to a steady seepage is factor times
+                  shorter; what happens before end is not Darcy flow at k (engine parameters
+                  seepage_k_startup_factor, seepage_k_startup_end)
+                type: object
+                additionalProperties: false
+                required: [factor, end]
+                properties:
+                  factor: {type: number, minimum: 1, description: "multiplier of k before end [1], >= 1"}
+                  end: {type: number, minimum: 0, description: "time at which k returns to value [s]"}
           young_modulus: {type: number, exclusiveMinimum: 0, description: "Young's modulus E [Pa]"}
           poisson_ratio: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 0.5, description: "Poisson's ratio nu [1], in (0, 0.5)"}
           friction_angle: {type: number, minimum: 0, exclusiveMaximum: 90, description: "friction angle phi [deg], in [0, 90)"}
