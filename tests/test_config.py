@@ -2,6 +2,7 @@
 sph_prepare make): every bad input is a ConfigError that names the offending key, raised
 before any output is written."""
 import copy
+from pathlib import Path
 
 import pytest
 import yaml
@@ -227,4 +228,29 @@ def test_soil_substeps_refused_with_rigid_bodies(tmp_path):
     p.seepage, p.soil_substeps = 1, 17
     assert lib.sph_configure(s, p) == lib.SPH_EINVAL
     p.soil_substeps = 16
+    assert lib.sph_configure(s, p) == 0
+
+
+def test_startup_permeability_refused_when_out_of_range(tmp_path):
+    """materials.soil.permeability.startup: factor >= 1 and end >= 0 (schema, naming the key), in
+    the C core too; a scour case's raised start-up must end by the overtopping."""
+    from scoursph.breakwater import scour_scene
+    cfg = load_config(Path(__file__).resolve().parents[1] / "config" / "scour" / "B1.yaml")
+    cfg["materials"]["soil"]["permeability"]["startup"] = dict(factor=0.5, end=0.1)
+    assert_rejected(tmp_path, cfg, "permeability", "factor")
+    with pytest.raises(ValueError, match="startup_end"):
+        scour_scene(dict(head=0.05, seepage_time=0.4, startup_factor=5.0, startup_end=0.5))
+    from scoursph import _core
+    ffi, lib = _core.ffi, _core.lib
+    s = ffi.gc(lib.sph_create(), lib.sph_destroy)
+    p = ffi.new("struct sph_params *")
+    lib.sph_params_default(p)
+    p.soil, p.seepage, p.soil_E, p.soil_nu, p.soil_rho = 1, 1, 1e7, 0.3, 1500.0
+    p.seepage_porosity, p.seepage_k, p.seepage_k_startup_factor = 0.5, 1e-3, 0.5
+    assert lib.sph_configure(s, p) == lib.SPH_EINVAL
+    assert b"seepage_k_startup_factor" in ffi.string(lib.sph_errmsg(s))
+    p.seepage_k_startup_factor, p.seepage_k_startup_end = 4.0, -1.0
+    assert lib.sph_configure(s, p) == lib.SPH_EINVAL
+    assert b"seepage_k_startup_end" in ffi.string(lib.sph_errmsg(s))
+    p.seepage_k_startup_end = 0.2
     assert lib.sph_configure(s, p) == 0

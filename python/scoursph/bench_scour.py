@@ -6,8 +6,9 @@ for ``window`` simulated seconds with output off, with ``scour.soil_substeps`` =
 at the soil's P-wave limit) and the shipped 4 (the soil's own forces in 4 substeps of the water's
 step; integrator_leapfrog.c), on each thread count.  Each timing is repeated (``repeat``,
 interleaved) and the fastest kept.  Reported: particles, steps, wall time, particle-steps/s,
-simulated seconds per wall second, the wall time a whole case (1.0 s of seepage start-up + 2.0 s
-of overtopping) would take at that rate, and the speed-up of the substeps.  What the substeps
+simulated seconds per wall second, the wall time a whole case (the shipped seepage start-up,
+0.5 s with the raised start-up permeability, + 2.0 s of overtopping) would take at that rate,
+and the speed-up of the substeps.  What the substeps
 change in the results is checked in tests/validation/test_soil_substeps.py and
 tests/validation/test_scour_trends.py.
 """

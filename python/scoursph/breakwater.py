@@ -26,6 +26,7 @@ the middle of the shoulder), CH1 ``probe_dx`` (0.05 m) seaward of CH2, CH3 ``pro
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, asdict, field
 
 import numpy as np
@@ -204,10 +205,14 @@ SCOUR_DEFAULTS = dict(
     head=0.05,                   # head difference h: seaside level = land_level + head [m]
     overflow_flux=0.015,         # q of the overtopping jet [m2 s-1]
     fall_height=0.135,           # jet exit height above the shoulder level [m]
-    seepage_time=1.0,            # phase 1: seepage start-up before the overflow starts [s]: at
-                                 # dx = 0.01 m the probe gradients still rose 9 % over 0.3-0.5 s,
-                                 # the issue's steadiness is < 5 % over 0.2 s
+    seepage_time=0.5,            # phase 1: seepage start-up before the overflow starts [s]; the
+                                 # issue's steadiness is < 5 % over 0.2 s: at k the gradients
+                                 # settle in ~0.55 s (1.0 s of start-up up to session 11), at 5 k
+                                 # in ~0.15 s, to the same steady state (within 2 % at 5 mm)
     overflow_time=2.0,           # phase 2: duration of the overtopping [s]
+    startup_factor=5.0,          # phase 1 runs with k x startup_factor until startup_end [s]
+    startup_end=0.25,            # (materials.soil.permeability.startup): the pore pressure settles
+                                 # factor times faster to the same steady head field
     sea_length=0.15,             # seaside reservoir length beyond the mound toe [m] (= x_toe)
     land_length=0.2,             # landside basin length beyond the mound toe [m]
     reservoir_feed=0.002,        # inflow feeding the seaside reservoir, the excess spills [m2 s-1]
@@ -226,6 +231,12 @@ def _lattice(v: float, dx: float) -> float:
     return round(v / dx) * dx
 
 
+def _lattice_floor(v: float, dx: float) -> float:
+    """The lattice line k dx at or below v (v itself when it lies on one)."""
+    k = math.floor(v / dx + 1e-9)
+    return v if abs(v - k * dx) <= 1e-9 * dx else k * dx
+
+
 def scour_scene(case: dict) -> dict:
     """Scene config (scene.schema.yaml) of a scour case: ``case`` holds ``breakwater`` (the
     Breakwater parameters) and the run settings of SCOUR_DEFAULTS (any may be given).
@@ -233,7 +244,8 @@ def scour_scene(case: dict) -> dict:
     Water: the seaside reservoir is fed by an emitter near the far end and spills over a weir
     outflow whose crest is the seaside level land_level + head; the landside basin spills over
     a weir outflow at the far end whose crest is land_level (each level sits above its crest by
-    the small overfall head of what it passes).  The overtopping jet is an emitter just landward
+    the small overfall head of what it passes; both levels are taken to the lattice line at or
+    below them, where the blocks' surfaces lie).  The overtopping jet is an emitter just landward
     of the caisson's landside face, its outlet fall_height above the shoulder, horizontal at the
     critical velocity of q over a crest, v_c = (g q)^(1/3); it starts after seepage_time.
     The caisson and a sheet pile are rigid wall blocks; the mound (and the widen-and-raise layer)
@@ -245,6 +257,16 @@ def scour_scene(case: dict) -> dict:
         raise ValueError(f"scour case: unknown key(s) {', '.join(unknown)} (allowed: breakwater, name, "
                          f"{', '.join(SCOUR_DEFAULTS)})")
     soil = {**SCOUR_DEFAULTS["soil"], **case.get("soil", {})}
+    if float(spec["startup_factor"]) != 1.0:
+        # the raised start-up permeability ends by the overtopping: the default end is cut to a
+        # shorter seepage_time, an end given beyond it is refused
+        end = float(spec["startup_end"])
+        if end > float(spec["seepage_time"]):
+            if "startup_end" in case:
+                raise ValueError(f"scour.startup_end: the raised start-up permeability must end by the overtopping "
+                                 f"(seepage_time = {spec['seepage_time']} s), got {end} s")
+            end = float(spec["seepage_time"])
+        soil["permeability"] = dict(soil["permeability"], startup=dict(factor=float(spec["startup_factor"]), end=end))
     dx = float(spec["spacing"])
     if not dx > 0:
         raise ValueError(f"scour case: spacing must be > 0, got {dx}")
@@ -256,6 +278,12 @@ def scour_scene(case: dict) -> dict:
     if not H < land <= sea < H + bw.caisson_height:
         raise ValueError(f"scour case: levels must satisfy mound_height < land_level <= seaside level < caisson top "
                          f"({H} < {land} <= {sea} < {H + bw.caisson_height})")
+    # the levels as the lattice holds them: a block filled up to a level has its surface (top row
+    # + dx/2) on the lattice line at or below it, and the weirs' crests sit there too, so the
+    # held levels are the start levels (at dx = 0.01 m 0.175 and 0.225 m become 0.17 and 0.22 m;
+    # with the crests at the nominal levels the seaside rose 5 mm over the first 0.5 s)
+    sea_nominal, land_nominal = sea, land
+    sea, land = _lattice_floor(sea, dx), _lattice_floor(land, dx)
     x_end = _lattice(bw.x_toe_land + spec["land_length"], dx)
     top = _lattice(H + bw.caisson_height + 0.06, dx)
     mound = bw.mound()
@@ -307,14 +335,15 @@ def scour_scene(case: dict) -> dict:
     # crest, y_c = (q^2/g)^(1/3) the critical depth (measured: the level rose 2.1-2.5 cm = 0.75-0.9
     # y_c at dx = 0.01 m with the crest at land_level, and fell 0.8 cm below it with the crest
     # y_c lower): a second box with its crest 0.75 y_c lower takes over when the overtopping
-    # starts, so the landside level stays near land_level in both phases
+    # starts, so the landside level stays near land_level in both phases (that crest is set from
+    # the nominal land_level, as it was calibrated)
     y_c = 0.75 * (q * q / g) ** (1.0 / 3.0)
     outflows = [
         dict(name="sea_weir", lo=[6 * dx, sea], hi=[bw.x_toe - 2 * dx, top]),
         dict(name="land_weir", lo=[x_end - 6 * dx, land], hi=[x_end, top]),
     ]
     if q > 0:
-        outflows.append(dict(name="land_weir_overflow", lo=[x_end - 6 * dx, land - y_c], hi=[x_end, top],
+        outflows.append(dict(name="land_weir_overflow", lo=[x_end - 6 * dx, land_nominal - y_c], hi=[x_end, top],
                              start=float(spec["seepage_time"])))
     probes = [dict(name=k, at=list(v)) for k, v in bw.probes().items()]
     # level gauges of the two held levels (their difference is the head difference h), in the
@@ -327,6 +356,7 @@ def scour_scene(case: dict) -> dict:
         case=name, head=float(spec["head"]), spacing=dx, countermeasure=bw.countermeasure,
         overflow_start=float(spec["seepage_time"]), overflow_time=float(spec["overflow_time"]),
         overflow_flux=q, fall_height=float(spec["fall_height"]), land_level=land, sea_level=sea,
+        land_level_nominal=land_nominal, sea_level_nominal=sea_nominal,
         x_caisson=bw.x_caisson_land, x_edge=bw.x_edge_effective, z0=bw.shoulder_level(),
         x_profile=[bw.x_toe, bw.x_toe_land + (bw.layer_widen if bw.layer() is not None else 0.0)],
         breakwater=bw.as_dict(), probes={k: list(v) for k, v in bw.probes().items()}))

@@ -43,8 +43,7 @@ from .reference import CONFIG
 from .sheetpile_reference import LaplaceSheetPile
 
 DX = 0.005
-# run: (case, seepage start-up [s]); A's pore pressure settles in 0.3 s, B1's and D's in 0.55 s
-RUNS = {"B1": ("B1", 0.7), "D": ("D", 0.7), "A": ("A", 0.45)}
+RUNS = ("B1", "D", "A")
 CELL = 0.001                    # Laplace cells: the gradients change < 0.3 % from 1 to 0.5 mm
 
 
@@ -90,13 +89,12 @@ def runs(tmp_path_factory):
     env = dict(os.environ, OMP_NUM_THREADS="1")
 
     def run(name):
-        case, t_seep = RUNS[name]
+        case = name
         log = out / f"{name}.log"
         with open(log, "w") as f:
             r = subprocess.run([sys.executable, "-m", "scoursph", "run", str(CONFIG / "scour" / f"{case}.yaml"),
                                 "--out", str(out / name), "--threads", "1", "--set", f"scour.spacing={DX}",
-                                "--set", "scour.overflow_flux=0", "--set", f"scour.seepage_time={t_seep}",
-                                "--set", "scour.overflow_time=0.05"], stdout=f, stderr=subprocess.STDOUT,
+                                "--set", "scour.overflow_flux=0", "--set", "scour.overflow_time=0.05"], stdout=f, stderr=subprocess.STDOUT,
                                env=env, stdin=subprocess.DEVNULL, timeout=1800)
         assert r.returncode == 0, log.read_text()[-2000:]
         ds = scour_dataset(out / name / f"scour_{case}.h5")
