@@ -188,7 +188,7 @@ def test_scour_bench_times_both_steppings(tmp_path):
     for r in (one, four):
         assert r["status"] == "ok" and r["sim_time"] == pytest.approx(0.004)
         assert r["particle_steps_per_s"] == pytest.approx(r["particles"] * r["steps"] / r["wall_s"])
-        assert r["case_wall_s"] == pytest.approx(3.0 * r["wall_s"] / r["sim_time"])
+        assert r["case_wall_s"] == pytest.approx(2.5 * r["wall_s"] / r["sim_time"])   # 0.5 + 2.0 s
     assert four["steps"] < one["steps"]          # the outer step is the water's, longer
     assert four["speedup"] == pytest.approx(one["wall_s"] / four["wall_s"])
     assert "speed-up" in format_scour_table(res)

@@ -41,13 +41,16 @@ def test_cases_build_with_the_documented_geometry(sims):
 
 def test_probes_start_hydrostatic_under_the_landside_level(sims):
     """CH2 and CH3 lie under the landside shoulder: their pore-water pressure starts at
-    rho_w g (0.175 - y) (the saturated mound's start head is the landside level), within 3 %."""
+    rho_w g (land - y) (the saturated mound's start head is the landside level as the lattice
+    holds it: 0.17 m at dx = 0.01 m), within 3 %."""
     bw = Breakwater()
     pr = bw.probes()
     vals = sims["B1"].probe_values()
+    land = sims["B1"].config["metadata"]["scour"]["land_level"]
+    assert land == pytest.approx(0.17) and sims["B1"].config["metadata"]["scour"]["land_level_nominal"] == 0.175
     for name in ("CH2", "CH3"):
         y = pr[name][1]
-        assert vals[name]["p"] == pytest.approx(1000 * 9.81 * (0.175 - y), rel=0.03)
+        assert vals[name]["p"] == pytest.approx(1000 * 9.81 * (land - y), rel=0.03)
         assert vals[name]["porosity"] == pytest.approx(0.5, abs=0.01)
 
 
@@ -59,6 +62,10 @@ def test_gauges_start_at_the_two_levels(sims):
         lv = sims[c].gauge_levels()
         assert lv["land"] == pytest.approx(np.floor(0.175 / dx + 1e-9) * dx, abs=0.1 * dx), c
         assert lv["sea"] == pytest.approx(np.floor((0.175 + h) / dx + 1e-9) * dx, abs=0.1 * dx), c
+        # the start-up weirs' crests sit at those levels, so the start levels are the held ones
+        crest = {o["name"]: o["lo"][1] for o in sims[c].config["outflows"]}
+        assert crest["sea_weir"] == pytest.approx(lv["sea"], abs=0.1 * dx), c
+        assert crest["land_weir"] == pytest.approx(lv["land"], abs=0.1 * dx), c
 
 
 def test_case_runs_stably_and_starts_at_rest():

@@ -10,21 +10,22 @@ jet (scour.overflow_flux = 0), through the seepage start-up only.  Their probe g
 over the last 0.2 s before the (absent) overtopping, are compared with the Laplace gradients at
 the measured level difference (the head field is linear in it):
 
-* i_x (CH1 - CH2, 5 cm apart along the mound) within 5 % (measured -0.1 % and -1.3 %);
+* i_x (CH1 - CH2, 5 cm apart along the mound) within 5 % (measured +1.3 % and +1.4 %);
 * i_y (CH2 - CH3, 3 cm apart vertically) is the small difference of two pore pressures of order
   1 kPa, so it carries the SPH error of the hydrostatic pore pressure: case A, with no head
-  difference, reads i_y = 0.011 where Laplace (and hydrostatics) give 0, i.e. the still pore
-  water's pressure gradient is 1.1 % above rho g.  The free water of the landside basin reads
+  difference, reads i_y = 0.0125 where Laplace (and hydrostatics) give 0, i.e. the still pore
+  water's pressure gradient is 1.25 % above rho g.  The free water of the landside basin reads
   the same +1 % (0.003-0.017 between frames at 5 mm), so it is the weakly compressible water's
   hydrostatic discretisation error, not the coupling's (the still-water validation of the
   coupling allows 5 % in the effective stress).  So A's |i_y| is held below 0.015, and the
-  seepage part i_y - i_y(A) of B1 and D within 5 % of Laplace (measured +1.0 % and -0.5 %).
+  seepage part i_y - i_y(A) of B1 and D within 5 % of Laplace (measured +0.4 % and +2.5 %).
 
 What this settles for the trend checks (test_scour_trends.py): in this geometry the sheet pile
 raises the steady upward gradient under the shoulder (Laplace 0.155 against B1's 0.102: the flow
 turns up round the pile's tip at CH2's depth 3 cm landward of it, though the pile cuts the total
-seepage by 39 %), and the raised layer lowers it by only 7 % (0.095).  The three runs take
-about 4 min of CI on two workers of one thread each.
+seepage by 39 %), and the raised layer lowers it by only 7 % (0.095).  The three runs (the
+shipped 0.5 s start-up, 5 k over its first 0.25 s) take about 2.5 min of CI on two workers of
+one thread each.
 """
 import json
 import os
@@ -132,7 +133,7 @@ def compared(runs):
 
 
 def test_no_head_difference_gives_only_the_hydrostatic_error(compared):
-    """A: i_y is the SPH pore pressure's hydrostatic error, |i_y| < 0.015 (measured 0.0114)."""
+    """A: i_y is the SPH pore pressure's hydrostatic error, |i_y| < 0.015 (measured 0.0125)."""
     a = compared["A"]
     assert abs(a["i_y"]) < 0.015 and abs(a["i_x"]) < 0.015, a
 
