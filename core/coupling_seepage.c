@@ -99,7 +99,7 @@ struct coupling_seepage {
     int nbuf;
     long view_cap;            /* slots of the views' arrays (at least nall + 1) */
     struct seep_view view[SEEP_NVIEW]; /* records of one kind in record order (build_views) */
-    double kfac;              /* gamma_w / k of this evaluation [kg m-3 s-1] (set_kfac) */
+    double kfac;              /* gamma_w / k of this evaluation [kg m-3 s-1] (coupling_seepage_pairs) */
     double kfac_base;         /* gamma_w / k with the configured k */
     double vs_frac;           /* solid volume per soil mass (1 - n) / rho_s0 [m3 kg-1] */
     double soil_wall_mass;    /* wall mass seen by the soil per wall mass, rho_s0 / rho0 [1] */

@@ -80,7 +80,7 @@ def test_case_runs_stably_and_starts_at_rest():
     order = np.argsort(sim.id[soil])
     disp = np.hypot(sim.x[soil][order] - x0, sim.y[soil][order] - y0)
     assert disp.max() < 0.1 * 0.01
-    assert sim.flow_state()["overflow"]["count"] == 0                       # overflow waits for t = 1.0 s
+    assert sim.flow_state()["overflow"]["count"] == 0                       # overflow waits for t = 0.5 s
 
 
 @pytest.mark.parametrize("override,key", [
@@ -90,6 +90,9 @@ def test_case_runs_stably_and_starts_at_rest():
     ("scour.breakwater.slope=0", "breakwater.slope"),
     ("scour.head=0.2", "scour"),
     ("scour.overflow_flux=-0.01", "scour.overflow_flux"),
+    ("scour.startup_end=0.8", "scour.startup_end"),                  # beyond the 0.5 s start-up
+    ("scour.startup_factor=0.5", "permeability.startup.factor"),
+    ("scour.land_level=0.135", "landside level 0.135 m lies on the lattice line"),  # 0.13 m at 1 cm
 ])
 def test_bad_case_names_the_key(override, key):
     with pytest.raises(ConfigError, match=key):

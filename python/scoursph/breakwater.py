@@ -284,6 +284,9 @@ def scour_scene(case: dict) -> dict:
     # with the crests at the nominal levels the seaside rose 5 mm over the first 0.5 s)
     sea_nominal, land_nominal = sea, land
     sea, land = _lattice_floor(sea, dx), _lattice_floor(land, dx)
+    if not H < land:
+        raise ValueError(f"scour case: at spacing {dx} m the landside level {land_nominal} m lies on the lattice "
+                         f"line {land} m, not above the mound ({H} m)")
     x_end = _lattice(bw.x_toe_land + spec["land_length"], dx)
     top = _lattice(H + bw.caisson_height + 0.06, dx)
     mound = bw.mound()
