@@ -208,7 +208,7 @@ SCOUR_DEFAULTS = dict(
     seepage_time=0.5,            # phase 1: seepage start-up before the overflow starts [s]; the
                                  # issue's steadiness is < 5 % over 0.2 s: at k the gradients
                                  # settle in ~0.55 s (1.0 s of start-up up to session 11), at 5 k
-                                 # in ~0.15 s, to the same steady state (within 2 % at 5 mm)
+                                 # in ~0.15 s, to the same steady state (within 3 % at 5 mm)
     overflow_time=2.0,           # phase 2: duration of the overtopping [s]
     startup_factor=5.0,          # phase 1 runs with k x startup_factor until startup_end [s]
     startup_end=0.25,            # (materials.soil.permeability.startup): the pore pressure settles
