@@ -28,19 +28,14 @@ shipped 0.5 s start-up, 5 k over its first 0.25 s) take about 2.5 min of CI on t
 one thread each.
 """
 import json
-import os
-import subprocess
-import sys
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 import pytest
 
 from scoursph.breakwater import Breakwater
-from scoursph.scour import scour_dataset
 
 from .mound_seepage_reference import LaplaceMound, LaplaceSeepage
-from .reference import CONFIG
+from .scour_runs import run_cases, start_up_mean
 from .sheetpile_reference import LaplaceSheetPile
 
 DX = 0.005
@@ -86,30 +81,14 @@ def test_laplace_mound_is_balanced_and_converged(case, countermeasure, head):
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
-    out = tmp_path_factory.mktemp("scour_seepage")
-    env = dict(os.environ, OMP_NUM_THREADS="1")
-
-    def run(name):
-        case = name
-        log = out / f"{name}.log"
-        with open(log, "w") as f:
-            r = subprocess.run([sys.executable, "-m", "scoursph", "run", str(CONFIG / "scour" / f"{case}.yaml"),
-                                "--out", str(out / name), "--threads", "1", "--set", f"scour.spacing={DX}",
-                                "--set", "scour.overflow_flux=0", "--set", "scour.overflow_time=0.05"], stdout=f, stderr=subprocess.STDOUT,
-                               env=env, stdin=subprocess.DEVNULL, timeout=1800)
-        assert r.returncode == 0, log.read_text()[-2000:]
-        ds = scour_dataset(out / name / f"scour_{case}.h5")
+    args = ("--set", f"scour.spacing={DX}", "--set", "scour.overflow_flux=0", "--set", "scour.overflow_time=0.05")
+    res = run_cases(tmp_path_factory.mktemp("scour_seepage"), {c: (c, args) for c in RUNS}, timeout=1800)
+    for name, ds in res.items():
         assert ds.attrs["status"] == "completed", name
-        return name, ds
-
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        res = dict(pool.map(run, RUNS))
     return res
 
 
-def steady(ds, var):
-    """Mean of var over the last 0.2 s of the seepage start-up."""
-    return float(ds[var].sel(time=slice(-0.2 - 1e-9, 0.0)).mean())
+steady = start_up_mean
 
 
 def laplace(ds):

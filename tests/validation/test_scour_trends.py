@@ -19,19 +19,13 @@ one pass shows up as XPASS).  The cases, and B1 without the overtopping jet (the
 seepage alone), run two at a time on one thread each (~2.5 min of CI, with the shipped 4 soil
 substeps per step).
 """
-import os
-import subprocess
-import sys
-from concurrent.futures import ThreadPoolExecutor
-
 import numpy as np
 import pytest
 
 from scoursph.breakwater import Breakwater
 from scoursph.reader import open_run
-from scoursph.scour import scour_dataset
 
-from .reference import CONFIG
+from .scour_runs import run_cases, start_up_mean
 
 CASES = ("A", "B1", "B2", "C", "D")
 # the five cases as shipped, and B1's seepage without the overtopping (same phases, no jet)
@@ -42,21 +36,7 @@ TOL = {"SD_max": 0.25 * DX, "SW_max": 0.25 * DX, "i_y_max": 0.02, "i_y_seepage":
 
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
-    out = tmp_path_factory.mktemp("scour")
-    env = dict(os.environ, OMP_NUM_THREADS="1")
-
-    def run(name):
-        case, extra = RUNS[name]
-        log = out / f"{name}.log"
-        with open(log, "w") as f:
-            r = subprocess.run([sys.executable, "-m", "scoursph", "run", str(CONFIG / "scour" / f"{case}.yaml"),
-                                "--out", str(out / name), "--threads", "1", *extra], stdout=f,
-                               stderr=subprocess.STDOUT, env=env, stdin=subprocess.DEVNULL, timeout=2400)
-        assert r.returncode == 0, log.read_text()[-2000:]
-        return name, scour_dataset(out / name / f"scour_{case}.h5")
-
-    with ThreadPoolExecutor(max_workers=2) as pool:  # the sixth run fills the last pair's idle slot
-        res = dict(pool.map(run, RUNS))
+    res = run_cases(tmp_path_factory.mktemp("scour"), RUNS)  # the sixth run fills the last pair's idle slot
     print("\nscour cases at dx = 0.01 m:\n" + "\n".join(
         f"  {c:>2}: SD_max {100 * float(d.SD_max):5.2f} cm  SW_max {100 * float(d.SW_max):5.2f} cm  "
         f"i_y_max {float(d.i_y_max):6.3f}  i_x_max {float(d.i_x_max):6.3f}  i_y seepage {seepage_iy(d):6.3f}"
@@ -66,7 +46,7 @@ def runs(tmp_path_factory):
 
 def seepage_iy(ds) -> float:
     """i_y at the end of the steady seepage phase (mean over its last 0.2 s)."""
-    return float(ds["i_y"].sel(time=slice(-0.2 - 1e-9, 0.0)).mean())
+    return start_up_mean(ds, "i_y")
 
 
 def value(runs, case, var):

@@ -86,29 +86,14 @@ def test_darcy_with_substeps():
 
 
 def test_scour_startup_gradients_with_and_without_substeps(tmp_path):
-    """Scour case B1 at dx = 0.01 m, its 1.0 s of seepage start-up (no jet), run single-rate and
+    """Scour case B1 at dx = 0.01 m, its shipped seepage start-up (no jet), run single-rate and
     with the shipped 4 substeps: the steady gradients under the shoulder (means over the last
-    0.2 s) agree within 3 % (measured within 1 %; the scour trends' start-ups give 0.128 and
-    0.129)."""
-    import os
-    import subprocess
-    import sys
-    from concurrent.futures import ThreadPoolExecutor
+    0.2 s) agree within 3 % (measured: i_y 0.1177 and 0.1187, i_x 0.1728 and 0.1725)."""
+    from .scour_runs import run_cases, start_up_mean
 
-    from scoursph.scour import scour_dataset
-
-    def run(k):
-        out = tmp_path / f"k{k}"
-        r = subprocess.run([sys.executable, "-m", "scoursph", "run", str(CONFIG / "scour" / "B1.yaml"), "--out",
-                            str(out), "--threads", "1", "--set", "scour.overflow_flux=0", "scour.overflow_time=0.05",
-                            f"scour.soil_substeps={k}"], capture_output=True, text=True,
-                           env=dict(os.environ, OMP_NUM_THREADS="1"), timeout=1200)
-        assert r.returncode == 0, r.stdout[-2000:] + r.stderr[-2000:]
-        ds = scour_dataset(out / "scour_B1.h5").sel(time=slice(-0.2 - 1e-9, 0.0))
-        return float(ds["i_x"].mean()), float(ds["i_y"].mean())
-
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        (ix1, iy1), (ix4, iy4) = pool.map(run, (1, 4))
+    runs = run_cases(tmp_path, {f"k{k}": ("B1", ("--set", "scour.overflow_flux=0", "scour.overflow_time=0.05",
+                                                 f"scour.soil_substeps={k}")) for k in (1, 4)}, timeout=1200)
+    (ix1, iy1), (ix4, iy4) = ((start_up_mean(runs[n], "i_x"), start_up_mean(runs[n], "i_y")) for n in ("k1", "k4"))
     print(f"B1 start-up, single-rate i_x {ix1:.4f} i_y {iy1:.4f}; 4 substeps i_x {ix4:.4f} i_y {iy4:.4f}")
     assert iy1 > 0.1 and ix1 > 0.1, (ix1, iy1)
     assert iy4 == pytest.approx(iy1, rel=0.03), (iy4, iy1)
