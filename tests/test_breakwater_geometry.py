@@ -23,26 +23,29 @@ def test_default_mound_has_the_documented_dimensions():
     assert b.layer() is None and b.sheet_pile() is None
 
 
-def test_widened_shoulder_takes_the_jet_and_its_whirlpool():
-    """The default widening puts the new edge at the overtopping jet's landing point plus the
-    whirlpool scale R (breakwater module docstring), from the scour defaults' q and z_f: the
-    free-fall trajectory of the critical-velocity jet, within 0.5 cm (the default is rounded)."""
+def test_default_layer_covers_the_landside_without_a_width_of_its_own():
+    """The default layer is the study's 1 cm only: the shoulder raised by it, the slope covered
+    (the mound 1.5 x 1 cm wider at every height), the top's edge where it was, so the overtopping
+    jet (the scour defaults' q and z_f, free fall at the critical velocity) lands beyond it."""
     from scoursph.breakwater import SCOUR_DEFAULTS
     g, q, zf = 9.81, SCOUR_DEFAULTS["overflow_flux"], SCOUR_DEFAULTS["fall_height"]
     x_jet = (g * q) ** (1 / 3) * np.sqrt(2 * zf / g)
     R = g ** -0.25 * q ** 0.5 * zf ** 0.25
     assert R == pytest.approx(0.042, abs=5e-4)                            # the issue's whirlpool scale
     c = Breakwater(countermeasure="widen_raise")
-    assert c.x_edge_effective - c.x_caisson_land == pytest.approx(x_jet + R, abs=0.005)
-    assert c.x_edge - c.x_caisson_land < x_jet                           # the jet lands beyond the old edge
+    assert c.layer_widen == 0.0 and c.x_edge_effective == c.x_edge
+    assert c.x_edge_effective - c.x_caisson_land < x_jet                 # the jet lands beyond the edge
+    lay = c.layer()
+    assert lay[:, 0].max() == pytest.approx(c.x_toe_land + 1.5 * 0.01)    # the slope's cover at the floor
 
 
-def test_countermeasures():
-    c = Breakwater(countermeasure="widen_raise")
+@pytest.mark.parametrize("widen", [0.0, 0.01, 0.07])
+def test_countermeasures(widen):
+    c = Breakwater(countermeasure="widen_raise", layer_widen=widen)
     lay = c.layer()
     assert polygon_area(lay) > 0
     assert lay[:, 1].max() == pytest.approx(0.14)                         # raised by 1 cm
-    assert c.x_edge_effective == pytest.approx(c.x_edge + 0.07)
+    assert c.x_edge_effective == pytest.approx(c.x_edge + widen)
     assert c.shoulder_level() == pytest.approx(0.13)                      # z0 without the layer
     # layer area = integral of (new surface - old surface), both piecewise linear, on a fine grid
     H, t, s = 0.13, 0.01, 1.5

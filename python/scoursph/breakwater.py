@@ -8,14 +8,17 @@ impermeable, resting on the crest) and a ``shoulder`` = 0.06 m landside shoulder
 shoulder edge.  The mound's seaside toe is at x = ``x_toe``; the floor is y = 0.
 
 Countermeasures: ``widen_raise`` adds a soil layer ``layer_thickness`` (0.01 m) thick on the
-shoulder, extending ``layer_widen`` beyond the shoulder edge, its end sloping at 1 : ``slope``.
-The study gives no width; the default 0.07 m follows the purpose of the widening, that the
-overtopping jet lands on the shoulder and not at its edge: the jet of the scour issue (q =
-0.015 m2/s leaving the caisson at the critical velocity v_c = (g q)^(1/3) = 0.53 m/s, z_f =
-0.135 m above the shoulder) reaches the shoulder level x_j = v_c sqrt(2 z_f / g) = 0.088 m from
-the caisson, and its whirlpool R = g^(-1/4) q^(1/2) z_f^(1/4) = 0.042 m beyond that, so the new
-edge sits x_j + R = 0.13 m from the caisson (0.07 m beyond the 0.06 m shoulder; an earlier 0.03
-m put the new edge under the jet, which then eroded through the layer there).
+landside surface: the shoulder is raised by it, and its face runs at 1 : ``slope`` down to the
+floor, parallel to the landside slope and 1.5 cm landward of it, so the mound is widened by
+``slope`` x ``layer_thickness`` at every height.  ``layer_widen`` (default 0) extends the raised
+shoulder's top beyond the old edge.  The study gives only the layer's 1.0 cm, so the default
+adds no width of its own.  The result depends on it: the overtopping jet (q = 0.015 m2/s leaving
+the caisson at the critical velocity v_c = (g q)^(1/3) = 0.53 m/s, z_f = 0.135 m above the
+shoulder) reaches the shoulder level x_j = v_c sqrt(2 z_f / g) = 0.088 m from the caisson, 2.8
+cm beyond the 6 cm shoulder, and a widening that brings the new edge toward that point puts the
+jet on the layer, which it dents (C at 5 mm, README "Scour cases": SD_max 0.30 (mean of three),
+0.61, 1.80 and 2.31 (mean of three) cm for widenings 0, 1, 2 and 7 cm, against B1's 0.64; 7 cm,
+the jet's landing point plus the whirlpool scale R = 0.042 m, was the default up to session 12).
 ``widen_raise_sheetpile`` adds a rigid impermeable sheet pile ``pile_thickness`` (0.012 m)
 thick below the caisson's landside edge, its landside face flush with that edge, reaching
 ``pile_depth`` (default half the mound height) below the crest.
@@ -45,8 +48,8 @@ class Breakwater:
     x_toe: float = 0.3              # seaside toe of the mound [m]
     countermeasure: str = "none"
     layer_thickness: float = 0.01   # widen_raise: soil layer on the shoulder [m]
-    layer_widen: float = 0.07       # widen_raise: how far the layer reaches beyond the edge [m]
-                                    # (the jet's landing point + R: module docstring)
+    layer_widen: float = 0.0        # widen_raise: how far the raised top reaches beyond the edge [m]
+                                    # (module docstring: the result depends on it)
     pile_thickness: float = 0.012   # sheet pile [m]
     pile_depth: float | None = None  # below the crest [m]; None: half the mound height
     probe_dx: float = 0.05          # CH1 seaward of CH2 [m]
@@ -107,8 +110,9 @@ class Breakwater:
 
     def layer(self) -> np.ndarray | None:
         """The widen-and-raise soil layer, or None: ``layer_thickness`` on the shoulder from the
-        caisson to the new edge ``layer_widen`` beyond the old one, and a face at 1 : slope
-        parallel to the landside slope down to the floor (so the slope is covered too)."""
+        caisson to the new edge ``layer_widen`` beyond the old one (at the old edge by default),
+        and a face at 1 : slope parallel to the landside slope down to the floor (so the slope
+        is covered too, and the mound is wider by slope x layer_thickness + layer_widen)."""
         if self.countermeasure == "none":
             return None
         H, t, s = self.mound_height, self.layer_thickness, self.slope
@@ -361,7 +365,7 @@ def scour_scene(case: dict) -> dict:
         overflow_flux=q, fall_height=float(spec["fall_height"]), land_level=land, sea_level=sea,
         land_level_nominal=land_nominal, sea_level_nominal=sea_nominal,
         x_caisson=bw.x_caisson_land, x_edge=bw.x_edge_effective, z0=bw.shoulder_level(),
-        x_profile=[bw.x_toe, bw.x_toe_land + (bw.layer_widen if bw.layer() is not None else 0.0)],
+        x_profile=[bw.x_toe, float(bw.layer()[:, 0].max()) if bw.layer() is not None else bw.x_toe_land],
         breakwater=bw.as_dict(), probes={k: list(v) for k, v in bw.probes().items()}))
     return dict(
         name=name,

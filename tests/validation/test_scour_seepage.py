@@ -18,12 +18,14 @@ the measured level difference (the head field is linear in it):
   the same +1 % (0.003-0.017 between frames at 5 mm), so it is the weakly compressible water's
   hydrostatic discretisation error, not the coupling's (the still-water validation of the
   coupling allows 5 % in the effective stress).  So A's |i_y| is held below 0.015, and the
-  seepage part i_y - i_y(A) of B1 and D within 5 % of Laplace (measured +0.4 % and +2.5 %).
+  seepage part i_y - i_y(A) of B1 and D within 5 % of Laplace (measured +0.4 % and +4.4 %;
+  D's was +2.5 % with session 12's layer, widened 7 cm: the default layer's cover of the slope
+  is three 5 mm particles across).
 
 What this settles for the trend checks (test_scour_trends.py): in this geometry the sheet pile
-raises the steady upward gradient under the shoulder (Laplace 0.155 against B1's 0.102: the flow
+raises the steady upward gradient under the shoulder (Laplace 0.149 against B1's 0.101: the flow
 turns up round the pile's tip at CH2's depth 3 cm landward of it, though the pile cuts the total
-seepage by 39 %), and the raised layer lowers it by only 7 % (0.095).  The three runs (the
+seepage by 38 %), and the raised layer lowers it by 11 % (0.089).  The three runs (the
 shipped 0.5 s start-up, 5 k over its first 0.25 s) take about 2.5 min of CI on two workers of
 one thread each.
 """

@@ -96,30 +96,32 @@ def test_landside_level_is_held_during_the_overtopping(runs):
         assert max(abs(lv - levels[0]) for lv in levels) <= DX + 1e-9, (case, np.round(levels, 4))
 
 
-# Measured at dx = 0.01 m (this module's runs, deterministic; session 12: the shipped 0.5 s
-# start-up with 5 k for its first 0.25 s, the levels on the lattice lines, 4 soil substeps; in
-# brackets session 11's 1.0 s start-up at k with the crests at the nominal levels):
+# Measured at dx = 0.01 m (this module's runs, deterministic; session 13: the shipped 0.5 s
+# start-up with 5 k for its first 0.25 s, the levels on the lattice lines, 4 soil substeps, C's
+# and D's 1 cm layer without a width of its own; in brackets session 12, with the layer's top
+# widened 7 cm beyond the edge):
 #   case  SD_max       SW_max     (i_y)_max      i_y in the steady seepage
-#   A     3.26 (0.63)  2.5 (1.5)  0.205 (0.514)  0.024 (0.031)
-#   B1    2.30 (3.24)  3.5 (3.5)  0.308 (0.294)  0.119 (0.129)
-#   B2    1.26 (2.27)  5.5 (5.5)  0.404 (0.348)  0.171 (0.176)
-#   C     2.30 (2.10)  7.5 (8.5)  0.349 (0.353)  0.112 (0.123)
-#   D     2.24 (2.19)  7.5 (7.5)  0.342 (0.383)  0.126 (0.135)     (cm, cm, 1, 1)
+#   A     3.26         2.5        0.205          0.024
+#   B1    2.30         3.5        0.308          0.119
+#   B2    1.26         5.5        0.404          0.171
+#   C     2.29 (2.30)  3.5 (7.5)  0.314 (0.349)  0.110 (0.112)
+#   D     1.37 (2.24)  3.5 (7.5)  0.375 (0.342)  0.124 (0.126)     (cm, cm, 1, 1)
 # SW_max and the steady gradients move little; SD_max and (i_y)_max are single events at this
 # spacing.  SD_max is set by single particles leaving or refilling the edge column (SD(t) jumps
 # by ~1 cm and falls back), and (i_y)_max by the jet's pressure swings at CH3 (+-0.3 from frame
 # to frame in the overtopping), so which orderings of these two hold at this spacing changes
 # with any change of the run: session 11 had SD A < B1, C < B1, D < B1 and SW D < C but not
-# (i_y)_max A < B1; now the reverse.  They are checks of the pipeline at this spacing, not of
-# the trends.  C and D widen the shoulder to 0.13 m (breakwater.Breakwater.layer_widen); their
-# SW is measured from that new edge, and at this spacing the whole thin layer over the slope
-# moves with it.
+# (i_y)_max A < B1; session 12 the reverse.  They are checks of the pipeline at this spacing,
+# not of the trends (those are read from the 5 mm ensembles, README "Scour cases").  At this
+# spacing the 1 cm layer and the 1.2 cm pile are one particle each.
 SD_EVENT = ("SD_max at dx = 0.01 m is one or two particles leaving or refilling the edge column: A {a}, "
-            "B1 2.30, C 2.30, D 2.24 cm here (session 11: A 0.63, B1 3.24, C 2.10, D 2.19)")
-SW_EVENT = ("SW_max at dx = 0.01 m moves in 1 cm steps: D and C both 7.5 cm here (session 11: 7.5 and 8.5)")
-GRADIENT_CM = ("not reproduced at dx = 0.01 m: C and D read (i_y)_max 0.349 and 0.342 against B1's "
+            "B1 2.30, C 2.29, D 1.37 cm here (session 12: A 3.26, B1 2.30, C 2.30, D 2.24; session 11: "
+            "A 0.63, B1 3.24, C 2.10, D 2.19)")
+SW_EVENT = ("SW_max at dx = 0.01 m moves in 1 cm steps: D and C both 3.5 cm here (session 12, the layer "
+            "widened 7 cm: both 7.5)")
+GRADIENT_CM = ("not reproduced at dx = 0.01 m: C and D read (i_y)_max 0.314 and 0.375 against B1's "
                "0.308 (the jet's pressure over the one-particle raised layer reaches CH3); for D the steady "
-               "seepage alone exceeds B1's in the Laplace solution of the mound (0.155 against 0.102, "
+               "seepage alone exceeds B1's in the Laplace solution of the mound (0.149 against 0.101, "
                "test_scour_seepage.py)")
 SD_MACHINE = ("SD_max at dx = 0.01 m is a single event that lands a particle apart between runs: B2 1.26 "
               "against B1 2.30 cm here, 2.27 against 3.24 in session 11, 3.22 against 2.34 without substeps, "
@@ -139,8 +141,7 @@ def test_scour_grows_with_the_head_difference(runs, var, low, high):
     lower(runs, var, low, high)
 
 
-@pytest.mark.parametrize("case", [pytest.param("C", marks=xfail(SD_EVENT.format(a="3.26"))),
-                                  pytest.param("D", marks=xfail(SD_EVENT.format(a="3.26")))])
+@pytest.mark.parametrize("case", [pytest.param("C", marks=xfail(SD_EVENT.format(a="3.26"))), "D"])
 def test_countermeasures_lower_the_scour_depth(runs, case):
     lower(runs, "SD_max", case, "B1")
 
@@ -160,7 +161,7 @@ def test_upward_gradient_is_lower_without_head_or_with_countermeasures(runs, cas
 def test_steady_seepage_gradient_is_lower_without_head(runs):
     """i_y in the steady seepage before the overtopping (no jet), where it is the seepage's own:
     without the head difference it is lower.  The countermeasures are not checked here: the
-    Laplace solution of the mound (test_scour_seepage.py, at 5 mm) gives the raised layer 7 %
-    less than B1 (0.095 against 0.102, below this module's 0.02 noise) and the sheet pile 52 %
-    more (0.155), since the seepage turns up round the pile's tip at CH2."""
+    Laplace solution of the mound (test_scour_seepage.py, at 5 mm) gives the raised layer 11 %
+    less than B1 (0.089 against 0.101, about this module's 0.02 noise) and the sheet pile 48 %
+    more (0.149), since the seepage turns up round the pile's tip at CH2."""
     lower(runs, "i_y_seepage", "A", "B1")
