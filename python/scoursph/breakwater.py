@@ -299,7 +299,7 @@ def scour_scene(case: dict) -> dict:
         x0, y0, x1 = p[0, 0], p[0, 1], p[1, 0]
         mound = np.array([[bw.x_toe, 0.0], [bw.x_toe_land, 0.0], [bw.x_edge, H], [x1, H], [x1, y0], [x0, y0],
                           [x0, H], [bw.crest_lo, H]])
-    surface_land = bw.layer() if bw.layer() is not None else None
+    surface_land = bw.layer()
     blocks = [dict(name="mound", material="soil", shape="polygon", vertices=mound.tolist(), saturated=True,
                    geostatic=True, water_level=land)]
     if surface_land is not None:
@@ -365,7 +365,7 @@ def scour_scene(case: dict) -> dict:
         overflow_flux=q, fall_height=float(spec["fall_height"]), land_level=land, sea_level=sea,
         land_level_nominal=land_nominal, sea_level_nominal=sea_nominal,
         x_caisson=bw.x_caisson_land, x_edge=bw.x_edge_effective, z0=bw.shoulder_level(),
-        x_profile=[bw.x_toe, float(bw.layer()[:, 0].max()) if bw.layer() is not None else bw.x_toe_land],
+        x_profile=[bw.x_toe, float(surface_land[:, 0].max()) if surface_land is not None else bw.x_toe_land],
         breakwater=bw.as_dict(), probes={k: list(v) for k, v in bw.probes().items()}))
     return dict(
         name=name,

@@ -90,13 +90,10 @@ def runs(tmp_path_factory):
     return res
 
 
-steady = start_up_mean
-
-
 def laplace(ds):
     """Laplace gradients of the run's geometry at its measured level difference."""
     bw = Breakwater(**json.loads(ds.attrs["breakwater"]))
-    dh = steady(ds, "level_difference")
+    dh = start_up_mean(ds, "level_difference")
     return LaplaceMound(bw, 0.175 + dh, 0.175, cell=CELL).gradients(), dh
 
 
@@ -105,7 +102,7 @@ def compared(runs):
     rows = {}
     for name, ds in runs.items():
         lap, dh = laplace(ds)
-        rows[name] = dict(dh=dh, i_x=steady(ds, "i_x"), i_y=steady(ds, "i_y"), lap_x=lap["i_x"], lap_y=lap["i_y"])
+        rows[name] = dict(dh=dh, i_x=start_up_mean(ds, "i_x"), i_y=start_up_mean(ds, "i_y"), lap_x=lap["i_x"], lap_y=lap["i_y"])
     off = rows["A"]["i_y"]
     print("\nsteady seepage at dx = 5 mm against Laplace (i_y seepage part = i_y - i_y(A)):\n" + "\n".join(
         f"  {c:>2}: dh {100 * r['dh']:.2f} cm  i_x {r['i_x']:.4f} / {r['lap_x']:.4f}  "
