@@ -1,14 +1,17 @@
 """Lid-driven cavity at Re = 100 against Ghia, Ghia & Shin (1982).
 
 Reference: U. Ghia, K. N. Ghia, C. T. Shin (1982), J. Comput. Phys. 48:387, Tables I and II
-(Re = 100 columns), in ../shared/reference/ghia_1982_re100_{u,v}.csv: u on the vertical and v
-on the horizontal centreline.  Scene: config/validation/cavity.yaml (summation density,
-no-slip dummy walls, lid 1 m/s, nu = 0.01 m2/s, c0 = 10 U).
+(Re = 100 columns; a 129 x 129 multigrid solution), in
+python/scoursph/data/reference/ghia_1982_re100_{u,v}.csv: u on the vertical and v on the
+horizontal centreline.  Scene: config/validation/cavity.yaml (summation density, no-slip dummy
+walls, lid 1 m/s, nu = 0.01 m2/s, c0 = 10 U), run at dx = 0.025 and 0.02 m (40 and 50
+particles across the cavity).
 
 The SPH velocity is interpolated at Ghia's stations with a Shepard-normalised kernel sum and
 averaged over the steady state (t = 10..15 L/U, 11 snapshots), which removes the particle-
-noise flicker of weakly compressible SPH.  Tolerance: max deviation < 0.05 U over the interior
-stations (the wall points are boundary conditions), as the issue asks.
+noise flicker of weakly compressible SPH, so what is compared is the steady profile.
+Tolerance: max deviation < 0.05 U over the interior stations (the wall points are boundary
+conditions), the required accuracy.
 """
 import numpy as np
 import pytest
