@@ -1,6 +1,6 @@
 # The scour study at the study's own resolution (particle spacing 0.005 m): the five cases A, B1,
 # B2, C, D, and case B1 at 0.01, 0.005 and 0.0025 m for the convergence of SD_max and SW_max
-# with spacing.  Hours on 2 cores (0.0025 m: ~50,000 particles); on a cluster:
+# with spacing (0.0025 m: ~50,000 particles); on a cluster:
 #   snakemake --profile workflow/profiles/slurm --configfile config/study_full.yaml
 study:
   name: scour_full

@@ -1,9 +1,9 @@
 """pytest setup: tests/ on sys.path (for `scenes`), and a fixture restoring the thread count.
 
 OMP_WAIT_POLICY=PASSIVE (unless set): the engine opens several short parallel regions per
-step, and libgomp's default spin-waiting at their barriers makes 2-thread runs ~500x slower
-whenever the 2 cores are also busy with other work (0.05 s -> 23 s for 300 steps).  It must
-be set before libgomp is loaded, hence before scoursph is imported.
+step, and libgomp's default spin-waiting at their barriers makes 2-thread runs orders of
+magnitude slower whenever the cores are also busy with other work.  It must be set before
+libgomp is loaded, hence before scoursph is imported.
 """
 import os
 import sys

@@ -30,8 +30,9 @@ def test_spacing_off_the_footing_lattice_is_refused():
 
 
 def test_cohesive_prandtl_ratio_error_and_depth_correction(restore_threads):
-    """A 5x faster push (0.1 m/s to 0.2 B in 0.14 s, ~2 s): the arithmetic on the measured
-    curve, and a q_u near Prandtl's (1.056 (2 + pi) c measured; 1.037 at the config's speed)."""
+    """A 5x faster push (0.1 m/s to 0.2 B in 0.14 s): the arithmetic on the measured curve, and
+    a q_u near Prandtl's (within -5 % and +15 %: the window mean holds the embedment, and the
+    faster push adds to the rate-dependent part; test_bearing_capacity.py)."""
     res = cohesive_prandtl(dx=0.01, overrides=["bodies.0.velocity=[0.0, -0.1]", "time.end=0.14"], threads=1)
     assert not res["half"] and res["width"] == pytest.approx(0.07, rel=1e-12)
     assert res["cohesion"] == 30e3 and res["prandtl"] == pytest.approx(PRANDTL_NC * 30e3, rel=1e-15)

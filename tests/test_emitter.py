@@ -122,8 +122,8 @@ def test_weir_outflow_holds_a_constant_level():
     below dx over 0.4 s) and lie between the crest and the head a free overfall needs to pass
     the inflow q: critical flow over the crest, H = 1.5 y_c with y_c = (q^2/g)^(1/3) (broad-
     crested weir; 3.3 cm for q = 0.01 m2/s), plus one particle layer.  So the level a scene
-    holds is L + H(q): a reservoir held at a head sets its crest H(q) lower.  Measured: the
-    99.5th-percentile surface at 1.6/1.8/2.0 s is 0.266/0.269/0.268 m (L + 0.55 H).
+    holds is L + H(q): a reservoir held at a head sets its crest H(q) lower.  The level is the
+    99.5th-percentile surface at 1.6, 1.8 and 2.0 s.
     """
     L, q, g = 0.25, 0.01, 9.81
     cfg = box_scene(walls=dict(left="no_slip", right="no_slip", bottom="no_slip", top="open"), density="continuity",

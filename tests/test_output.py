@@ -170,7 +170,7 @@ def test_killed_run_keeps_finished_frames(tmp_path):
 
 def unstable_scene():
     """Two water blocks in a periodic channel driven into each other at 2 m/s closing speed with
-    c0 = 20 m/s: |rho/rho0 - 1| passes stop.max_density_error = 1 % at t ~ 0.012 s."""
+    c0 = 20 m/s: |rho/rho0 - 1| passes stop.max_density_error = 1 % long before time.end."""
     return dict(
         name="collide",
         domain=dict(lo=[0.0, 0.0], hi=[0.4, 0.2]),

@@ -1,5 +1,5 @@
-"""The engine's blow-up detector (integrator_leapfrog.c, kick_and_check) stops the runs the
-stability benchmark once found silently wrong (bench_stability: energy gain without a stop):
+"""The engine's blow-up detector (integrator_leapfrog.c, kick_and_check) stops runs that would
+otherwise go on silently wrong (bench_stability's class: energy gain without a stop):
 a closed scene whose mechanical energy E_k + E_p grows by more than stop.max_energy_gain of its
 start (gravity and walls at rest can only take energy out), and any particle faster than the
 scene's signal speed.  Open scenes (emitters, outflows, bodies, moving walls, body forces) are

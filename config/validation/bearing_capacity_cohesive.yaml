@@ -6,10 +6,10 @@
 # of no-slip dummy particles (rough), pushed down at 0.02 m/s from resting on the surface; the
 # layer is 0.31 m wide (1.7 B of soil beyond each footing edge; Prandtl's passive wedge
 # reaches B) and 0.15 m deep (2.1 B; the mechanism 0.7 B), no-slip base, free-slip
-# (symmetric) sides, open top: at dx = 0.005 m this layer and one 0.51 m x 0.25 m give the
-# same ultimate pressure within 0.1 % (at dx = 0.01 m, where the pressure is still being
-# mobilised at 0.1 B, the stiffer small layer gives 1-5 % more).  Cohesion 30 kPa here; the test sets 10, 30 and 100 kPa.  Until 0.7 s:
-# a settlement of 0.2 B.  Checked by tests/validation/test_bearing_capacity.py.
+# (symmetric) sides, open top.  The layer's elastic stiffness matters only while the pressure
+# is still being mobilised at 0.1 B (at dx = 0.01 m), where a smaller layer is stiffer.
+# Cohesion 30 kPa here; the test sets 10, 30 and 100 kPa.  Until 0.7 s: a settlement of 0.2 B.
+# Checked by tests/validation/test_bearing_capacity.py.
 name: bearing_capacity_cohesive
 domain: {lo: [-0.155, 0.0], hi: [0.155, 0.25]}
 particles: {spacing: 0.01, h_factor: 1.2}

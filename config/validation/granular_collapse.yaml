@@ -17,7 +17,8 @@ materials:
     cohesion: 0.0
     dilatancy_angle: 0.0
     # length 3 mm = h at dx = 2.5 mm, held fixed when dx is refined (a viscosity alpha c_p l,
-    # not alpha c_p h): at 2.5 mm the same run, at 5 and 1.25 mm closer to it (test_granular_collapse.py)
+    # not alpha c_p h): at 2.5 mm it is alpha c_p h, and refining dx does not also change the
+    # dissipation, so runs at 5 and 1.25 mm compare with the 2.5 mm one (test_granular_collapse.py)
     artificial_viscosity: {alpha: 0.1, beta: 0.1, length: 0.003}
     artificial_stress: {epsilon: 0.3, n: 2.55}
 blocks:

@@ -1,4 +1,4 @@
-# Seepage under a sheet pile and heave on its downstream side (water-soil coupling issue 4).
+# Seepage under a sheet pile and heave on its downstream side (water-soil coupling issue).
 # A saturated soil layer of depth T = 0.12 m (rho_sat = 2008 kg/m3, n = 0.5, k = 0.1 cm/s,
 # c = 0, phi = 30 deg) on an impervious (no-slip) base, 0.42 m long between two symmetric
 # (free-slip) side walls, is cut by a rigid impermeable sheet pile 2 cm thick (x = 0.20-0.22 m,
@@ -14,8 +14,8 @@
 # Checked by tests/validation/test_seepage_sheetpile.py: downward seepage upstream and upward
 # downstream of the pile; the mean exit gradient of the soil prism next to the pile against a
 # finite-volume solution of Laplace's equation in this geometry (with rho_sat = 5000 kg/m3 so
-# that the skeleton stays put); heave downstream of the pile (the prism gradient ~2.1 is twice
-# i_c = 1.008).
+# that the skeleton stays put); heave downstream of the pile (the reference's prism gradient
+# is about twice i_c = 1.008).
 name: seepage_sheetpile
 domain: {lo: [0.0, 0.0], hi: [0.42, 0.5]}
 particles: {spacing: 0.01, h_factor: 1.2}

@@ -12,13 +12,13 @@ landside surface: the shoulder is raised by it, and its face runs at 1 : ``slope
 floor, parallel to the landside slope and 1.5 cm landward of it, so the mound is widened by
 ``slope`` x ``layer_thickness`` at every height.  ``layer_widen`` (default 0) extends the raised
 shoulder's top beyond the old edge.  The study gives only the layer's 1.0 cm, so the default
-adds no width of its own.  The result depends on it: the overtopping jet (q = 0.015 m2/s leaving
-the caisson at the critical velocity v_c = (g q)^(1/3) = 0.53 m/s, z_f = 0.135 m above the
-shoulder) reaches the shoulder level x_j = v_c sqrt(2 z_f / g) = 0.088 m from the caisson, 2.8
-cm beyond the 6 cm shoulder, and a widening that brings the new edge toward that point puts the
-jet on the layer, which it dents (C at 5 mm, README "Scour cases": SD_max 0.30 (mean of three),
-0.61, 1.80 and 2.31 (mean of three) cm for widenings 0, 1, 2 and 7 cm, against B1's 0.64; 7 cm,
-the jet's landing point plus the whirlpool scale R = 0.042 m, was the default up to session 12).
+adds no width of its own.  The scour depends on that choice: the overtopping jet (q = 0.015 m2/s
+leaving the caisson at the critical velocity v_c = (g q)^(1/3) = 0.53 m/s, z_f = 0.135 m above
+the shoulder) reaches the shoulder level x_j = v_c sqrt(2 z_f / g) = 0.088 m from the caisson,
+2.8 cm beyond the 6 cm shoulder, and a widening that brings the new edge toward that point puts
+the jet on the layer, which it dents.  A widening of 7 cm reaches the jet's landing point plus
+the whirlpool scale R = g^(-1/4) q^(1/2) z_f^(1/4) = 0.042 m of the scour issue; README "Scour
+cases" compares the scour over the range of widenings.
 ``widen_raise_sheetpile`` adds a rigid impermeable sheet pile ``pile_thickness`` (0.012 m)
 thick below the caisson's landside edge, its landside face flush with that edge, reaching
 ``pile_depth`` (default half the mound height) below the crest.
@@ -195,24 +195,16 @@ def draw(bw: Breakwater, path, water_levels: tuple[float, float] | None = None):
 
 
 # -- the scour scene ---------------------------------------------------------------------
-CASES = {  # the study's cases: head difference h [m] and countermeasure
-    "A": dict(head=0.0, breakwater=dict(countermeasure="none")),
-    "B1": dict(head=0.05, breakwater=dict(countermeasure="none")),
-    "B2": dict(head=0.075, breakwater=dict(countermeasure="none")),
-    "C": dict(head=0.05, breakwater=dict(countermeasure="widen_raise")),
-    "D": dict(head=0.05, breakwater=dict(countermeasure="widen_raise_sheetpile")),
-}
-
 SCOUR_DEFAULTS = dict(
     spacing=0.01, h_factor=1.2,
     land_level=0.175,            # landside still-water level [m]
     head=0.05,                   # head difference h: seaside level = land_level + head [m]
     overflow_flux=0.015,         # q of the overtopping jet [m2 s-1]
     fall_height=0.135,           # jet exit height above the shoulder level [m]
-    seepage_time=0.5,            # phase 1: seepage start-up before the overflow starts [s]; the
-                                 # issue's steadiness is < 5 % over 0.2 s: at k the gradients
-                                 # settle in ~0.55 s (1.0 s of start-up up to session 11), at 5 k
-                                 # in ~0.15 s, to the same steady state (within 3 % at 5 mm)
+    seepage_time=0.5,            # phase 1: seepage start-up before the overflow starts [s], long
+                                 # enough with the raised start-up permeability below for the
+                                 # issue's steadiness criterion (i_x, i_y change < 5 % over the
+                                 # last 0.2 s; checked by tests/validation/test_scour_trends.py)
     overflow_time=2.0,           # phase 2: duration of the overtopping [s]
     startup_factor=5.0,          # phase 1 runs with k x startup_factor until startup_end [s]
     startup_end=0.25,            # (materials.soil.permeability.startup): the pore pressure settles
@@ -285,7 +277,7 @@ def scour_scene(case: dict) -> dict:
     # the levels as the lattice holds them: a block filled up to a level has its surface (top row
     # + dx/2) on the lattice line at or below it, and the weirs' crests sit there too, so the
     # held levels are the start levels (at dx = 0.01 m 0.175 and 0.225 m become 0.17 and 0.22 m;
-    # with the crests at the nominal levels the seaside rose 5 mm over the first 0.5 s)
+    # crests at the nominal levels would let each level rise from its start toward its crest)
     sea_nominal, land_nominal = sea, land
     sea, land = _lattice_floor(sea, dx), _lattice_floor(land, dx)
     if not H < land:
@@ -339,11 +331,11 @@ def scour_scene(case: dict) -> dict:
     emitters.append(dict(name="sea_feed", position=[2 * dx, sea + 0.03], velocity=[0.0, -0.3],
                          flux=float(spec["reservoir_feed"])))
     # the landside outflow box passes the overflow q with the level about 0.75 y_c above its
-    # crest, y_c = (q^2/g)^(1/3) the critical depth (measured: the level rose 2.1-2.5 cm = 0.75-0.9
-    # y_c at dx = 0.01 m with the crest at land_level, and fell 0.8 cm below it with the crest
-    # y_c lower): a second box with its crest 0.75 y_c lower takes over when the overtopping
-    # starts, so the landside level stays near land_level in both phases (that crest is set from
-    # the nominal land_level, as it was calibrated)
+    # crest, y_c = (q^2/g)^(1/3) the critical depth (a calibration at dx = 0.01 m;
+    # tests/validation/test_scour_trends.py checks that the landside level stays within dx of
+    # its start over the whole run): a second box with its crest 0.75 y_c lower takes over when
+    # the overtopping starts, so the landside level stays near land_level in both phases (that
+    # crest is set from the nominal land_level, the level the calibration used)
     y_c = 0.75 * (q * q / g) ** (1.0 / 3.0)
     outflows = [
         dict(name="sea_weir", lo=[6 * dx, sea], hi=[bw.x_toe - 2 * dx, top]),

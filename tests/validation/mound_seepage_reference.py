@@ -12,8 +12,8 @@ Square cells of side ``cell``; a cell belongs to the soil when its centre lies i
 and in no solid one.  Heads at cell centres, two-point fluxes between neighbouring soil cells,
 a half-cell flux to the head of a neighbouring water cell, none to a solid cell or the floor.
 Solved with Jacobi-preconditioned conjugate gradients (numpy only) to a relative residual of
-1e-11.  The staircase boundary makes it first order in the cell size; the probe gradients of
-the scour cases change by < 0.3 % from 1 mm to 0.5 mm cells (tested).
+1e-11.  The staircase boundary makes it first order in the cell size; test_scour_seepage.py
+holds the probe gradients of the scour cases at 1 mm cells within 2 % of those at 2 mm.
 """
 from __future__ import annotations
 

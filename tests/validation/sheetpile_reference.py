@@ -9,7 +9,8 @@ impervious base (the sheet-pile validation case, tests/validation/test_seepage_s
    ``cell``, the head at cell centres, two-point fluxes between cells and a half-cell flux to the
    surface head; solved with Jacobi-preconditioned conjugate gradients (numpy only) to a relative
    residual of 1e-11.  Converges about first order in the cell size near the pile (its corners
-   are singular): for the scene's prism gradient 8.158, 8.200, 8.217 dh at 2.5, 1.25, 0.625 mm.
+   are singular); the scene's prism gradient at the 1.25 mm cells of the sheet-pile test lies
+   within 0.5 % of the value the cells converge to.
 
 2. ``thin_pile_exit_gradient_mean`` and ``thin_pile_exit_gradient_face``: the closed-form
    solution for a pile of zero thickness and embedment d in an infinitely long layer of depth T,

@@ -40,15 +40,13 @@ def test_cohesive_bearing_capacity_matches_prandtl(c):
 
     Scene: rho = 1800 kg/m3, E = 15 MPa, nu = 0.35 (the soil issue's material), gravity 0,
     dx = 0.01 m (B = 7 dx), h = 1.2 dx, footing at 0.02 m/s, layer 0.31 m x 0.15 m, no-slip
-    base, symmetric (free-slip) sides.  Each run ~10 s on one core.
+    base, symmetric (free-slip) sides.
 
-    Tolerance 10 % (the soil issue's): q_u/((2 + pi) c) measured 1.074, 1.039, 1.026 for
-    c = 10, 30, 100 kPa.  Two effects of opposite sign meet in the window: the footing sinks
-    in (+4-8 %, see the module docstring), and at B = 7 dx the pressure mobilises slowly (the
-    curve still rises through 0.1 B, more so for the softer ratio E/c = 150 at 100 kPa).  The
-    second one depends on the layer's elastic stiffness, so on its size: on a 0.51 m x 0.25 m
-    layer the same runs give 1.061, 1.027, 0.980 (at dx = 0.005 m the two sizes agree within
-    0.1 %: the mechanism itself is not bounded by the layer).
+    Tolerance 10 % (the soil issue's).  Two effects of opposite sign meet in the window: the
+    footing sinks in (+4-8 %, see the module docstring), and at B = 7 dx the pressure mobilises
+    slowly (the curve still rises through 0.1 B, more so for the softer ratio E/c = 150 at
+    100 kPa).  The second one depends on the layer's elastic stiffness, so at this spacing on
+    the layer's size too (config/validation/bearing_capacity_cohesive.yaml).
     """
     res = cohesive(c)
     assert not res["half"] and res["prandtl"] == pytest.approx((2 + math.pi) * c, rel=1e-15)
@@ -62,21 +60,16 @@ def test_cohesive_bearing_capacity_converges_to_prandtl(c):
 
     What converges to Prandtl's q_u is the capacity of the footing *at the surface*, which is what
     his solution describes.  The window mean above does not: a footing sunk by s is embedded by
-    D = s, and on the plastic branch q rises linearly with D/B, so the window mean approaches a
-    value 8-10 % above Prandtl (q_u/((2 + pi) c) = 1.037, 1.076, 1.090 at dx = 0.01, 0.005,
-    0.0025 m for c = 30 kPa; at 0.0025 m the branch is 1.018 + 0.38 s/B, Brinch Hansen's depth
-    factor 1 + 0.4 D/B within 2 %).  The measure compared here is that branch extrapolated to
-    s = 0: the intercept of the least-squares line through the samples at 0.1-0.2 B
-    (scoursph.bearing.surface_pressure), over (2 + pi) c.
+    D = s, and on the plastic branch q rises linearly with D/B (Brinch Hansen's depth factor
+    1 + 0.4 D/B), so the window mean tends to a value above Prandtl's.  The measure compared
+    here is that branch extrapolated to s = 0: the intercept of the least-squares line through
+    the samples at 0.1-0.2 B (scoursph.bearing.surface_pressure), over (2 + pi) c.
 
-    Measured (c = 10, 30, 100 kPa): 0.974, 0.908, 0.831 at dx = 0.01 m (B = 7 dx, where the
-    pressure still mobilises through 0.1 B, more slowly the stiffer the soil is relative to c,
-    so the branch's slope is too steep and its intercept too low), 0.992, 0.992, 1.016 at
-    0.005 m, and 1.018 at 0.0025 m for 30 kPa.  Checks: closer to 1 at 0.005 m than at 0.01 m,
-    for each c; and within 3 % at 0.005 m, since the sequence for 30 kPa (errors 9.2, 0.8,
-    1.8 %) settles within about 2 % of Prandtl (the footing's 0.02 m/s and the soil AV add a
-    rate-dependent part the rate-independent solution lacks).  The half domain at 0.005 m runs
-    ~40 s on one core per cohesion; the 0.01 m runs are shared with the test above.
+    At dx = 0.01 m (B = 7 dx) the pressure still mobilises through 0.1 B, more slowly the
+    smaller E/c, so the branch's slope is too steep and its intercept too low.  Checks: closer
+    to 1 at 0.005 m than at 0.01 m, for each c; and within 3 % at 0.005 m, not closer, since the
+    footing's 0.02 m/s and the soil AV add a rate-dependent part the rate-independent solution
+    lacks.  The 0.01 m runs are shared with the test above.
     """
     coarse, fine = cohesive(c), cohesive(c, 0.005)
     assert fine["half"] and not coarse["half"]
@@ -104,25 +97,21 @@ def test_frictional_n_gamma_lies_in_the_classical_band():
     own weight (Terzaghi 1943), N_gamma from the classical factors for phi = 35 deg, computed
     here: Hansen 33.9, Meyerhof 37.2, Vesic 48.0 (N_q = 33.3).  They are associated-flow
     (or empirical) results for a rough footing, so the soil has psi = phi; the Drucker-Prager alpha_phi = tan(phi)/sqrt(9 + 12 tan^2 phi) is the plane-strain
-    fit to Mohr-Coulomb for associated flow.  With psi = 0 instead the model gives a smooth
-    plateau at N_gamma = 18 (measured once, at E = 1.5 MPa): the non-associated collapse load,
-    well below these factors.
+    fit to Mohr-Coulomb for associated flow.  With psi = 0 instead the model gives the
+    non-associated collapse load, a smooth plateau well below these factors.
 
     Scene: config/validation/bearing_capacity_frictional.yaml: rho = 1800 kg/m3, g = 9.81, c = 0,
     E = 15 MPa, nu = 0.35, geostatic stress, K0 = 1 - sin(phi), dx = 0.01 m, B = 7 dx, footing
-    at 0.01 m/s, layer 1.01 m x 0.25 m; ~90 s on one core.  Measured: N_gamma = 2 q_u/(gamma B)
-    = 51.9, q_u the mean over settlement 0.1-0.2 B (module docstring).
+    at 0.01 m/s, layer 1.01 m x 0.25 m.  Measured: N_gamma = 2 q_u/(gamma B), q_u the mean over
+    settlement 0.1-0.2 B (module docstring).
 
     Tolerance: inside [Hansen, Vesic] widened by 10 % at either end, [30.5, 52.8] (the soil
-    issue's).  51.9 is inside, above Vesic, with little margin, and the margin is smaller
-    than the noise: c = 0 surface soil beside the footing edges has no strength and is
-    squeezed out in bursts (at 10-40x the footing's speed), so the pressure stick-slips by
-    +-25 % with a period of a few % of B, and the means of fifths of the window range 36-64.
-    The same window gives 50.3 at dx = 0.005 m (half domain, 400 s) and 49.7 / 52.5 with
-    more artificial viscosity (beta = 1 / alpha = 0.5), so it is not a chance value of this
-    run, but it also holds the embedment: a footing sunk by s carries the surcharge gamma s
-    of the soil beside it, gamma s N_q (Terzaghi's superposition), +6.7 to +13 in N_gamma
-    over the window.  Without it (second check), N_gamma = 41.9: inside the band itself.
+    issue's).  The window mean also holds the embedment: a footing sunk by s carries the
+    surcharge gamma s of the soil beside it, gamma s N_q (Terzaghi's superposition), +6.7 to
+    +13 in N_gamma over the window, which moves it toward the band's upper end; without it
+    (second check) N_gamma must lie inside the band itself.  The pressure is noisy: c = 0
+    surface soil beside the footing edges has no strength and is squeezed out in bursts, so
+    the pressure stick-slips over the window, and its mean carries that noise.
     """
     phi = 35.0
     band = n_gamma_band(phi)

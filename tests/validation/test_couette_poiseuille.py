@@ -7,7 +7,7 @@ force F = 1e-4 m/s2 (v_max = F L^2 / 8 nu = 1.25e-5 m/s).
 Error norm: the RMS difference over all fluid particles divided by the velocity scale (V0,
 v_max), at five times from the early transient to steady state.  Tolerance 3 % at L/dx = 20
 and 40, as the issue asks; the laminar term (Morris form) is first order near the dummy walls,
-so the error must also fall with resolution (observed order 1.2 from L/10 to L/20).
+so the error must also fall with resolution (order > 0.8 from L/10 to L/20).
 """
 import numpy as np
 import pytest
@@ -51,8 +51,8 @@ def test_couette_profile(spacing):
 
 
 def test_couette_converges():
-    """The transient error falls about first order from L/10 to L/20 (measured 1.2).  Finer
-    than that the error stalls near 0.3 % of V0 (start-up lag and compressibility at c0 = 10 V0),
+    """The transient error falls about first order from L/10 to L/20 (held to order > 0.8).
+    Finer than that the error stalls (start-up lag and compressibility at c0 = 10 V0),
     so the order is taken over the first two times, where the wall error dominates."""
     coarse = rms_errors("couette.yaml", 1e-4, couette_exact, 2.5e-5, TIMES[:2])
     fine = rms_errors("couette.yaml", 5e-5, couette_exact, 2.5e-5, TIMES[:2])

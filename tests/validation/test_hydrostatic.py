@@ -14,7 +14,8 @@ Reference: hydrostatics, p = rho0 g (H - y) with H the initial water depth (0.3 
 In every case no fluid particle may cross a wall, and the tank must come to rest: after 2 s
 (many acoustic periods H/c0 and about two sloshing periods) the kinetic energy is below 1e-6 of
 the column's potential energy rho0 g H^2 W / 2 and no particle moves faster than 1 % of
-sqrt(2 g H).  (A tank that loses stability, as the pairwise wall pressure did, reaches 1e-3.)
+sqrt(2 g H), a bound that a wall treatment losing stability (a pairwise wall pressure, for
+one) exceeds by orders of magnitude.
 """
 import numpy as np
 import pytest

@@ -16,8 +16,7 @@ stress is the vertical-gravity geostatic one, so it vibrates elastically at firs
 30 deg the friction coefficient recovered from the acceleration fitted over t = 0.3-0.6 s,
 mu = (sin theta - a/g)/cos theta, must match 3 alpha_phi within 10 %: the layer is only 16
 particles thick and accelerates from an elastic start, and the soil's artificial viscosity adds
-a rate-dependent drag of a few per cent, so 10 % is what this resolution can be held to
-(measured: -2.8 % at 24 deg, +5.3 % at 30 deg; at 14 deg the mean displacement is 0.009 dx).
+a rate-dependent drag of a few per cent, so 10 % is what this resolution can be held to.
 """
 import numpy as np
 import pytest

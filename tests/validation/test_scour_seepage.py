@@ -10,24 +10,21 @@ jet (scour.overflow_flux = 0), through the seepage start-up only.  Their probe g
 over the last 0.2 s before the (absent) overtopping, are compared with the Laplace gradients at
 the measured level difference (the head field is linear in it):
 
-* i_x (CH1 - CH2, 5 cm apart along the mound) within 5 % (measured +1.3 % and +1.4 %);
+* i_x (CH1 - CH2, 5 cm apart along the mound) within 5 %;
 * i_y (CH2 - CH3, 3 cm apart vertically) is the small difference of two pore pressures of order
-  1 kPa, so it carries the SPH error of the hydrostatic pore pressure: case A, with no head
-  difference, reads i_y = 0.0125 where Laplace (and hydrostatics) give 0, i.e. the still pore
-  water's pressure gradient is 1.25 % above rho g.  The free water of the landside basin reads
-  the same +1 % (0.003-0.017 between frames at 5 mm), so it is the weakly compressible water's
-  hydrostatic discretisation error, not the coupling's (the still-water validation of the
-  coupling allows 5 % in the effective stress).  So A's |i_y| is held below 0.015, and the
-  seepage part i_y - i_y(A) of B1 and D within 5 % of Laplace (measured +0.4 % and +4.4 %;
-  D's was +2.5 % with session 12's layer, widened 7 cm: the default layer's cover of the slope
-  is three 5 mm particles across).
+  1 kPa, so it carries the SPH error of the hydrostatic pore pressure: in case A, with no head
+  difference, Laplace (and hydrostatics) give i_y = 0, and what the run reads is the still pore
+  water's pressure gradient departing from rho g.  The free water of the landside basin carries
+  an error of the same size, so it is the weakly compressible water's hydrostatic
+  discretisation error, not the coupling's (the still-water validation of the coupling allows
+  5 % in the effective stress).  So A's |i_y| is held below 0.015, and the seepage part
+  i_y - i_y(A) of B1 and D within 5 % of Laplace.
 
 What this settles for the trend checks (test_scour_trends.py): in this geometry the sheet pile
-raises the steady upward gradient under the shoulder (Laplace 0.149 against B1's 0.101: the flow
-turns up round the pile's tip at CH2's depth 3 cm landward of it, though the pile cuts the total
-seepage by 38 %), and the raised layer lowers it by 11 % (0.089).  The three runs (the
-shipped 0.5 s start-up, 5 k over its first 0.25 s) take about 2.5 min of CI on two workers of
-one thread each.
+raises the steady upward gradient under the shoulder above B1's (the flow turns up round the
+pile's tip at CH2's depth 3 cm landward of it, though the pile cuts the total seepage), and the
+raised layer lowers it.  The three runs use the shipped 0.5 s start-up, with 5 k over its first
+0.25 s, on two workers of one thread each.
 """
 import json
 
@@ -42,7 +39,7 @@ from .sheetpile_reference import LaplaceSheetPile
 
 DX = 0.005
 RUNS = ("B1", "D", "A")
-CELL = 0.001                    # Laplace cells: the gradients change < 0.3 % from 1 to 0.5 mm
+CELL = 0.001                    # Laplace cells [m] (against 2 mm: test_laplace_mound_is_balanced_and_converged)
 
 
 def box(x0, x1, y0, y1):
@@ -67,8 +64,8 @@ def test_solver_reproduces_the_sheet_pile_reference():
 @pytest.mark.parametrize("case,countermeasure,head", [("A", "none", 0.0), ("B1", "none", 0.05),
                                                       ("D", "widen_raise_sheetpile", 0.05)])
 def test_laplace_mound_is_balanced_and_converged(case, countermeasure, head):
-    """Inflow equals outflow; no head difference gives no gradient; halving the cells moves the
-    probe gradients by < 2 % (measured 0.01-1.5 %; from 1 to 0.5 mm < 0.3 %)."""
+    """Inflow equals outflow; no head difference gives no gradient; halving the cells (2 mm to
+    1 mm) moves the probe gradients by < 2 % (the solution is first order in the cell size)."""
     bw = Breakwater(x_toe=0.15, countermeasure=countermeasure)
     fine, coarse = (LaplaceMound(bw, 0.175 + head, 0.175, cell=c) for c in (CELL, 2 * CELL))
     q_in, q_out = fine.flow()
@@ -111,7 +108,7 @@ def compared(runs):
 
 
 def test_no_head_difference_gives_only_the_hydrostatic_error(compared):
-    """A: i_y is the SPH pore pressure's hydrostatic error, |i_y| < 0.015 (measured 0.0125)."""
+    """A: i_y is the SPH pore pressure's hydrostatic error, |i_y| < 0.015."""
     a = compared["A"]
     assert abs(a["i_y"]) < 0.015 and abs(a["i_x"]) < 0.015, a
 

@@ -14,10 +14,11 @@ fractions of that (SD_max +0.28 cm from A to B1 and +0.03 cm from B1 to B2; SW_m
 +1.2 cm), so an ordering counts as shown only when it holds by more than the resolution's
 noise: Delta d/4 for SD and SW, and 0.02 for the gradients (their scatter in the steady
 seepage phase).  The engine is deterministic, so each outcome is repeatable; the orderings this
-resolution does not reproduce are strict xfails with the measured numbers (a change that makes
-one pass shows up as XPASS).  The cases, and B1 without the overtopping jet (the mound under
-seepage alone), run two at a time on one thread each (~2.5 min of CI, with the shipped 4 soil
-substeps per step).
+resolution does not reproduce are strict xfails whose reasons say why (the assertion message
+and the module fixture's table print the values of the run; a change that makes one pass shows
+up as XPASS).  The one ordering that a single particle decides differently between machines is
+a non-strict xfail.  The cases, and B1 without the overtopping jet (the mound under seepage
+alone), run two at a time on one thread each, with the shipped 4 soil substeps per step.
 """
 import numpy as np
 import pytest
@@ -96,36 +97,27 @@ def test_landside_level_is_held_during_the_overtopping(runs):
         assert max(abs(lv - levels[0]) for lv in levels) <= DX + 1e-9, (case, np.round(levels, 4))
 
 
-# Measured at dx = 0.01 m (this module's runs, deterministic; session 13: the shipped 0.5 s
-# start-up with 5 k for its first 0.25 s, the levels on the lattice lines, 4 soil substeps, C's
-# and D's 1 cm layer without a width of its own; in brackets session 12, with the layer's top
-# widened 7 cm beyond the edge):
-#   case  SD_max       SW_max     (i_y)_max      i_y in the steady seepage
-#   A     3.26         2.5        0.205          0.024
-#   B1    2.30         3.5        0.308          0.119
-#   B2    1.26         5.5        0.404          0.171
-#   C     2.29 (2.30)  3.5 (7.5)  0.314 (0.349)  0.110 (0.112)
-#   D     1.37 (2.24)  3.5 (7.5)  0.375 (0.342)  0.124 (0.126)     (cm, cm, 1, 1)
-# SW_max and the steady gradients move little; SD_max and (i_y)_max are single events at this
-# spacing.  SD_max is set by single particles leaving or refilling the edge column (SD(t) jumps
-# by ~1 cm and falls back), and (i_y)_max by the jet's pressure swings at CH3 (+-0.3 from frame
-# to frame in the overtopping), so which orderings of these two hold at this spacing changes
-# with any change of the run: session 11 had SD A < B1, C < B1, D < B1 and SW D < C but not
-# (i_y)_max A < B1; session 12 the reverse.  They are checks of the pipeline at this spacing,
-# not of the trends (those are read from the 5 mm ensembles, README "Scour cases").  At this
-# spacing the 1 cm layer and the 1.2 cm pile are one particle each.
-SD_EVENT = ("SD_max at dx = 0.01 m is one or two particles leaving or refilling the edge column: A {a}, "
-            "B1 2.30, C 2.29, D 1.37 cm here (session 12: A 3.26, B1 2.30, C 2.30, D 2.24; session 11: "
-            "A 0.63, B1 3.24, C 2.10, D 2.19)")
-SW_EVENT = ("SW_max at dx = 0.01 m moves in 1 cm steps: D and C both 3.5 cm here (session 12, the layer "
-            "widened 7 cm: both 7.5)")
-GRADIENT_CM = ("not reproduced at dx = 0.01 m: C and D read (i_y)_max 0.314 and 0.375 against B1's "
-               "0.308 (the jet's pressure over the one-particle raised layer reaches CH3); for D the steady "
-               "seepage alone exceeds B1's in the Laplace solution of the mound (0.149 against 0.101, "
-               "test_scour_seepage.py)")
-SD_MACHINE = ("SD_max at dx = 0.01 m is a single event that lands a particle apart between runs: B2 1.26 "
-              "against B1 2.30 cm here, 2.27 against 3.24 in session 11, 3.22 against 2.34 without substeps, "
-              "and 2.28 against 2.34 on another machine; not strict (README, 'Run to run')")
+# Why some orderings are not reproduced at dx = 0.01 m: SW_max and the steady gradients move
+# little from one change of the run to the next, but SD_max and (i_y)_max are single events at
+# this spacing.  SD_max is set by single particles leaving or refilling the edge column (SD(t)
+# jumps by about one particle and falls back), and (i_y)_max by the jet's pressure swings at CH3
+# during the overtopping, so which orderings of these two hold at this spacing changes with any
+# change of the run.  They are checks of the pipeline at this spacing, not of the trends (those
+# are read from the 5 mm ensembles, README "Scour cases").  At this spacing the 1 cm layer and
+# the 1.2 cm pile are one particle each.
+SD_EVENT = ("expected: SD_max ordered as the study found; not met at dx = 0.01 m, where SD_max is one or "
+            "two particles leaving or refilling the edge column, a single event of about one particle (1 cm), "
+            "while the study's differences between the cases are fractions of a centimetre")
+SW_EVENT = ("expected: the sheet pile narrows the scour, SW_max(D) < SW_max(C); not met at dx = 0.01 m, where "
+            "SW_max moves in 1 cm steps and the 1.2 cm pile is one particle wide, so the narrowing stays below "
+            "one step")
+GRADIENT_CM = ("expected: the countermeasures lower (i_y)_max below B1's; not met at dx = 0.01 m: the jet's "
+               "pressure over the one-particle raised layer reaches CH3, and for D the steady seepage alone "
+               "gives a higher i_y than B1's in the Laplace solution of the mound (the flow turns up round the "
+               "pile's tip at CH2; test_scour_seepage.py)")
+SD_MACHINE = ("expected: SD_max grows from B1 to B2; at dx = 0.01 m SD_max is a single event that lands a "
+              "particle apart between runs and between machines, so the ordering holds on some and not on "
+              "others; not strict (README, 'Run to run')")
 
 
 def xfail(reason, strict=True):
@@ -134,14 +126,14 @@ def xfail(reason, strict=True):
 
 @pytest.mark.parametrize("var,low,high", [
     ("SW_max", "A", "B1"), ("SW_max", "B1", "B2"),
-    pytest.param("SD_max", "A", "B1", marks=xfail(SD_EVENT.format(a="3.26"))),
+    pytest.param("SD_max", "A", "B1", marks=xfail(SD_EVENT)),
     pytest.param("SD_max", "B1", "B2", marks=xfail(SD_MACHINE, strict=False)),
 ], ids=lambda v: str(v))
 def test_scour_grows_with_the_head_difference(runs, var, low, high):
     lower(runs, var, low, high)
 
 
-@pytest.mark.parametrize("case", [pytest.param("C", marks=xfail(SD_EVENT.format(a="3.26"))), "D"])
+@pytest.mark.parametrize("case", [pytest.param("C", marks=xfail(SD_EVENT)), "D"])
 def test_countermeasures_lower_the_scour_depth(runs, case):
     lower(runs, "SD_max", case, "B1")
 
@@ -160,8 +152,8 @@ def test_upward_gradient_is_lower_without_head_or_with_countermeasures(runs, cas
 
 def test_steady_seepage_gradient_is_lower_without_head(runs):
     """i_y in the steady seepage before the overtopping (no jet), where it is the seepage's own:
-    without the head difference it is lower.  The countermeasures are not checked here: the
-    Laplace solution of the mound (test_scour_seepage.py, at 5 mm) gives the raised layer 11 %
-    less than B1 (0.089 against 0.101, about this module's 0.02 noise) and the sheet pile 48 %
-    more (0.149), since the seepage turns up round the pile's tip at CH2."""
+    without the head difference it is lower.  The countermeasures are not checked here: in the
+    Laplace solution of the mound (mound_seepage_reference.py, test_scour_seepage.py) the raised
+    layer lowers the steady i_y under the shoulder by less than this module's 0.02 noise, and
+    the sheet pile raises it, since the seepage turns up round the pile's tip at CH2."""
     lower(runs, "i_y_seepage", "A", "B1")

@@ -58,7 +58,7 @@ def test_darcy_recovers_the_permeability(darcy):
     (h = p / gamma_w + y); k = q / i averaged over 1-6 s.  Tolerance 5 %, the issue's: the
     discrete drag is normalised so that the steady balance is Darcy's law exactly, and the probe
     gradient agrees with the SPH pressure force on the water to ~1 % (the lattice error of the
-    kernel gradient); measured within 2 %."""
+    kernel gradient)."""
     k, r = darcy
     late = r[:, 0] >= DARCY_FROM - 1e-9
     k_meas = np.mean(r[late, 1] / r[late, 2])
@@ -70,11 +70,11 @@ def test_falling_head_decays_as_predicted(darcy):
     both arms (standpipe areas a1 = a2 = A) free: d(dh)/dt = -q A (1/a1 + 1/a2) = -2 q with
     q = k dh / L, so dh(t) = dh0 exp(-2 k t / L), L = 0.5 m.  Measured: dh from the two level
     gauges (core/gauges.c, recorded every frame), its decay rate from a least-squares fit of
-    ln dh over 1-6 s (at k = 0.1 cm/s dh falls only 1.5 % in that time, so the fit window must
-    span the U-tube's slow level oscillation, a +-15 % swing of the rate over 1 s windows).
-    Tolerance 10 %, the issue's.  The solution counts only the head lost in the soil; about 5 %
-    of dh is lost elsewhere (1 - i L / dh, measured: the smoothed ends of the column, the screen
-    and the free water), so the decay is a few % slower than 2 k / L."""
+    ln dh over 1-6 s (at k = 0.1 cm/s dh falls only by about 2 k t / L = 2 % in that time, so the
+    fit window must span the U-tube's slow level oscillation, which swings the rate over shorter
+    windows).  Tolerance 10 %, the issue's.  The solution counts only the head lost in the soil;
+    a few % of dh is lost elsewhere (1 - i L / dh: the smoothed ends of the column, the screen and
+    the free water), so the decay is a few % slower than 2 k / L."""
     k, r = darcy
     win = r[:, 0] >= DARCY_FROM - 1e-9
     rate = -np.polyfit(r[win, 0], np.log(r[win, 3]), 1)[0]
@@ -85,7 +85,7 @@ def test_startup_permeability_is_raised_then_restored():
     """materials.soil.permeability.startup {factor: 5, end: 0.7 s} on the permeameter at k =
     0.1 cm/s: Darcy's law with 5 k before end and with k after it (the engine's k switches at
     the evaluation at t >= end), each within the Darcy check's 5 %, over 0.2-0.6 s and 0.9-1.5 s
-    (the flux settles to each k within 0.1 s; measured 4.96-5.02 k and 1.01-1.03 k)."""
+    (the flux settles to each k within the 0.15 s left out after the start and after end)."""
     k, r = darcy_run(0.1, overrides=["materials.soil.permeability.startup.factor=5",
                                      "materials.soil.permeability.startup.end=0.7"], t_end=1.5)
     ratio = r[:, 1] / r[:, 2] / k
@@ -104,7 +104,7 @@ def test_still_water_effective_stress_and_rest(k_cm_s):
     """Reference: effective stress s'_yy = -gamma' z under still water (z below the soil surface),
     gamma' = (rho_sat - rho_w) g, whatever k.  Measured after 0.5 s (~3,400 CFL steps; the soil
     starts at its geostatic effective stress): s'_yy at mid-depth z = 0.1 m as the mean of the two
-    particle layers bracketing it (the soil model carries an odd-even ripple of ~+-3 % of gamma' z
+    particle layers bracketing it (the soil model carries an odd-even ripple of a few % of gamma' z
     between successive layers, present in the dry soil column as well, which the two-layer mean
     cancels), and the largest displacement of a surface particle.  Tolerances, the issue's: 5 % on
     the effective stress, 0.1 dx on the surface.  Both ends of the permeability range at the same
@@ -162,7 +162,7 @@ def heave_run(i_ratio, t_end=1.0, overrides=()):
 def test_no_heave_below_the_critical_gradient():
     """Reference: Terzaghi, s'_yy(z) = -(gamma' - gamma_w i) z stays compressive for i < i_c.
     Imposed: dh / L = 0.8 i_c between the reservoir and the overflow (the soil itself sees less,
-    part of dh being lost outside it; measured i ~ 0.7 i_c).  Checked over 1 s: the surface rises
+    part of dh being lost outside it).  Checked over 1 s: the surface rises
     by less than 0.1 dx (the issue's bound; the elastic swelling as upward seepage unloads the
     skeleton is ~0.01 dx), the soil's gradient stays below i_c and the mid-depth effective stress
     stays compressive."""
@@ -176,12 +176,13 @@ def test_no_heave_below_the_critical_gradient():
 def test_heave_above_the_critical_gradient():
     """Reference: Terzaghi: above i_c the seepage force exceeds the buoyant weight, the effective
     stress vanishes from the surface down and the column lifts.  Imposed: dh / L = 1.2 i_c.  The
-    reservoir is not held (it drains into the space under the rising column, to ~1.12 i_c after
-    1 s, which the test checks), so heave is checked over the first second: the surface rises at
-    every 0.1 s sample, by more than 0.1 dx within 0.2 s and 1 dx within 1 s; the bottom layer
-    leaves the screen too (the whole column lifts, > 0.5 dx by 0.5 s), and the top layer carries
-    no effective stress (|s'_yy| < 1 % of gamma' L; ~3 % below i_c).  While the column floats the
-    gradient through it is pinned near i_c (reported; the probes stay in the soil for ~0.3 s)."""
+    reservoir is not held (it drains into the space under the rising column; the test checks
+    that the imposed gradient stays above 1.1 i_c), so heave is checked over the first second:
+    the surface rises at every 0.1 s sample, by more than 0.1 dx within 0.2 s and 1 dx within
+    1 s; the bottom layer leaves the screen too (the whole column lifts, > 0.5 dx by 0.5 s), and
+    the top layer carries no effective stress (|s'_yy| < 1 % of gamma' L).  While the column
+    floats the gradient through it is pinned near i_c (reported over the first 0.3 s, while the
+    probes stay in the soil)."""
     r = heave_run(1.2)
     t, rise, bottom = r[:, 0], r[:, 1], r[:, 5]
     assert r[:, 6].min() > 1.1, r[:, 6]

@@ -1,4 +1,4 @@
-"""Seepage and heave behind a sheet pile (water-soil coupling issue 4,
+"""Seepage and heave behind a sheet pile (the sheet-pile case of the water-soil coupling issue,
 config/validation/seepage_sheetpile.yaml).
 
 Scene: a saturated soil layer of depth T = 0.12 m (n = 0.5, k = 0.1 cm/s, rho_sat = 2008 kg/m3 as
@@ -26,23 +26,20 @@ surface heads), an independent numerical reference, per unit head difference and
 head difference the SPH run holds.  Its solver is checked here against the closed-form
 conformal-mapping solution of a thin pile in a layer of finite depth (Polubarinova-Kochina 1962,
 Harr 1962: i_E = pi dh / (4 T lambda K(lambda)), lambda = sin(pi d / 2T), -> dh / (pi d) for deep
-layers), which is also reported for this T and d: it is 2.6 for dh = 0.25 m, the prism gradient
-of the 2 cm pile 2.1.
+layers), which is also reported (printed) for this T and d.
 
 Runs, all on 1 thread to t = 1 s (pore-pressure diffusion over the layer takes ~T^2 gamma_w S /
-k = 0.35 s with the numerical water's storage S = 1 / (rho_w c0^2) = 2.5e-6 Pa-1; the gradients
-drift by ~2 % from 0.4 s to 1 s, so the window is 0.5-1.0 s, sampled every 0.01 s):
-  * ``issue``: the issue's scene.  i_p ~ 2.1 is twice i_c (Terzaghi FS ~ 0.5), so the soil next
-    to the pile heaves at once (within 0.1 s) and keeps rising, the upstream soil sinking and
-    flowing under the tip; its flow directions and heave are checked on it.  The geometry changes
-    all the while, so the gradient is not measured here.
+k = 0.35 s with the numerical water's storage S = 1 / (rho_w c0^2) = 2.5e-6 Pa-1, so the window,
+0.5-1.0 s, starts after it; sampled every 0.01 s):
+  * ``issue``: the issue's scene.  The reference's i_p for dh = 0.25 m is about twice i_c
+    (Terzaghi FS about 0.5), so the soil next to the pile heaves at once and keeps rising, the
+    upstream soil sinking and flowing under the tip; its flow directions and heave are checked
+    on it.  The geometry changes all the while, so the gradient is not measured here.
   * ``stiff``: the same with rho_sat = 5000 kg/m3 (i_c = 4, FS ~ 1.9): the skeleton stays put
     (< 0.1 dx), and since the steady pore pressure of seepage through a fixed skeleton does not
     depend on its weight, this run measures the exit gradient of the issue's geometry.
   * ``control``: the issue's soil at dh = 0.05 m (i_p ~ 0.41, FS ~ 2.5): no heave, so the heave of
     ``issue`` is the seepage's doing.
-Each run takes ~11 s of wall time here (1,900 particles, ~7,000 steps); with the slow test at
-dx = 0.005 m the module takes ~2 min on one (shared) core.
 """
 import math
 
@@ -147,7 +144,7 @@ def control():
 @pytest.fixture(scope="module")
 def reference():
     """Prism gradient per unit head difference of the scene's geometry (finite-volume Laplace,
-    1.25 mm cells: 8.200; 8.158 at 2.5 mm and 8.217 at 0.625 mm, so within 0.5 % of converged)."""
+    1.25 mm cells, within 0.5 % of the converged value: sheetpile_reference.py)."""
     fv = LaplaceSheetPile(LENGTH, T, X_UP, X_DN, D, h_up=1.0, h_down=0.0, cell=0.00125)
     return dict(i_dn=fv.line_mean(T - D, X_DN, X_DN + B) / D, i_up=(1.0 - fv.line_mean(T - D, X_UP - B, X_UP)) / D,
                 flow=fv.flow())
@@ -178,9 +175,8 @@ def test_closed_form_tends_to_the_infinite_depth_solution():
 def test_laplace_solver_matches_the_closed_form_for_a_thin_pile():
     """The finite-volume solver with a pile of zero thickness (a barrier between two cell
     columns) in a layer 7 T long, against the conformal-mapping solution for the scene's T and d:
-    the mean exit gradient over the first 2 cm (9.78 dh) within 2 % at 1.25 mm cells (the error is
-    first order in the cell size, from the singular pile tip: -2.6 % at 2.5 mm, -1.3 % at 1.25 mm)
-    and the total flow (0.735 k dh) within 1 %."""
+    the mean exit gradient over the first 2 cm within 2 % at 1.25 mm cells (the error is first
+    order in the cell size, from the singular pile tip) and the total flow within 1 %."""
     length = 7 * T
     fv = LaplaceSheetPile(length, T, length / 2, length / 2, D, cell=0.00125)
     exact = thin_pile_exit_gradient_mean(T, D, 1.0, B)
@@ -195,12 +191,11 @@ def test_laplace_solver_matches_the_closed_form_for_a_thin_pile():
 def test_levels_are_held(stiff, issue):
     """The feed and the weirs hold the head difference: at every sample of the window the
     difference of the two reservoir levels (volume of free water above a line,
-    seepage.water_level) stays within 5 % of the issue's 0.25 m (window means: 0.253 in the stiff
-    run, 0.246 in the issue's, where the sinking upstream soil draws on the reservoir and the heave
-    displaces water into the downstream one).  The difference of the surface heads next to the
-    pile in the stiff run (the dh the reference is scaled by) within 5 % on the window mean
-    (measured 0.258, samples 0.253-0.265: the upstream column rings acoustically from the start,
-    +-2.5 % of dh in this head)."""
+    seepage.water_level) stays within 5 % of the issue's 0.25 m (in the issue's run the sinking
+    upstream soil draws on the reservoir and the heave displaces water into the downstream one).
+    The difference of the surface heads next to the pile in the stiff run (the dh the reference
+    is scaled by) within 5 % on the window mean (the samples scatter about it, as the upstream
+    column rings acoustically from the start; mean and range are printed)."""
     for r in (stiff, issue):
         w = _window(r)
         dh = w[:, COLS["lvl_up"]] - w[:, COLS["lvl_dn"]]
@@ -217,9 +212,9 @@ def test_seepage_is_downward_upstream_and_upward_downstream(issue, stiff):
     """The water velocity relative to the soil (the Darcy flux the water particles carry),
     averaged over a band 4 cm wide next to each face of the pile and 2-6 cm below the initial
     surface, at every sample of the window: downward upstream, upward downstream.  In the
-    issue's run (heaving) the means by more than 0.25 k = 0.25 mm/s (measured -1.07 and
-    +0.82 mm/s); in the stiff run the two are equal and opposite within 20 % (the reference is
-    antisymmetric about the pile; measured -1.16 and +1.22 mm/s)."""
+    issue's run (heaving) the means by more than 0.25 k = 0.25 mm/s; in the stiff run the two are
+    equal and opposite within 20 % (the reference is antisymmetric about the pile).  The means
+    are printed."""
     w = _window(issue)
     q_up, q_dn = w[:, COLS["q_up"]], w[:, COLS["q_dn"]]
     assert np.all(q_up < 0.0) and np.all(q_dn > 0.0), (q_up, q_dn)
@@ -233,7 +228,7 @@ def test_seepage_is_downward_upstream_and_upward_downstream(issue, stiff):
 
 def _exit_gradients(run, reference):
     """Window means of the SPH prism gradients (head, flux, upstream head) and the reference's,
-    scaled by the measured surface-head difference."""
+    scaled by the run's surface-head difference."""
     w = _window(run)
     dh = float(np.mean(w[:, COLS["h_up"]] - w[:, COLS["h_dn"]]))
     i_head, i_flux, i_up = (float(w[:, COLS[c]].mean()) for c in ("i_dn", "q_prism", "i_up"))
@@ -242,12 +237,11 @@ def _exit_gradients(run, reference):
 
 def test_exit_gradient_against_the_laplace_reference(stiff, reference):
     """Prism gradient next to the pile (module docstring) from the stiff run, mean over the
-    window, against the finite-volume reference of the same geometry scaled by the measured head
-    difference (0.258 m), within 20 % (the issue's tolerance); both measures: from the pore
-    pressure (measured 2.30 against 2.12, +8 %) and from the Darcy flux, q / k (2.05, -3 %).  The
-    entrance gradient on the upstream side (the reference is antisymmetric about the pile, the
-    same 8.20 dh) within 20 % too (2.02, -5 %).  For comparison, the closed-form thin pile in this
-    layer: 2.71 at the face, 2.53 over the first 2 cm (printed)."""
+    window, against the finite-volume reference of the same geometry scaled by the run's head
+    difference, within 20 % (the issue's tolerance); both measures: from the pore pressure and
+    from the Darcy flux, q / k.  The entrance gradient on the upstream side (the reference is
+    antisymmetric about the pile) within 20 % too.  For comparison, the closed-form thin pile in
+    this layer at the face and over the first 2 cm is printed with them."""
     dh, i_head, i_flux, i_up, ref, ref_up = _exit_gradients(stiff, reference)
     print(f"sheet pile: dh = {dh:.4f} m; prism gradient SPH {i_head:.3f} (head), {i_flux:.3f} (flux), "
           f"upstream {i_up:.3f}; reference {ref:.3f}; thin-pile closed form at the face "
@@ -260,15 +254,14 @@ def test_exit_gradient_against_the_laplace_reference(stiff, reference):
 
 @pytest.mark.slow
 def test_exit_gradient_at_half_the_spacing(stiff_fine, stiff, reference):
-    """The stiff run at dx = 0.005 m (7,600 particles, 70-90 s here): the same three gradients
-    within 20 % of the reference, and each one's ratio to the reference within 5 % of that at
-    dx = 0.01 m (measured: head +7.7 %, flux -4.4 %, upstream -3.7 %, against +8.4, -3.4, -4.7 %
-    at 0.01 m).  The differences from the reference do not shrink with dx, so no order is
-    claimed.  Their cause is not identified: the two SPH measures of the same quantity disagree
-    by ~11 % in the prism (Darcy flux over the head gradient 0.89 there, 1.06-1.09 deeper next to
-    the pile, against 1.00 +- 0.02 in the permeameter), so it is local to the pile and the soil
-    surface; the water's compressibility biases the head p / gamma_w + y by only ~0.3 mm at the
-    prism's base (< 0.5 % of i_p)."""
+    """The stiff run at dx = 0.005 m: the same three gradients within 20 % of the reference, and
+    each one's ratio to the reference within 5 % of that at dx = 0.01 m.  The test does not ask
+    the differences from the reference to shrink with dx, so no order is claimed.  Their cause is
+    not identified: the two SPH measures of the same quantity (Darcy flux and head gradient)
+    disagree more in the prism than deeper next to the pile or in the permeameter, so it is
+    local to the pile and the soil surface; the water's compressibility biases the head
+    p / gamma_w + y at the prism's base by a fraction of a millimetre, far too little to
+    explain it."""
     coarse = _exit_gradients(stiff, reference)
     fine = _exit_gradients(stiff_fine, reference)
     print("sheet pile, dx = 0.005 m: dh = {:.4f} m; prism gradient SPH {:.3f} (head), {:.3f} (flux), upstream {:.3f};"
@@ -281,14 +274,14 @@ def test_exit_gradient_at_half_the_spacing(stiff_fine, stiff, reference):
 
 
 def test_heave_downstream_of_the_pile(issue, stiff, control):
-    """Terzaghi's heave: with the issue's numbers the prism gradient (~2.1) is twice i_c = 1.008,
+    """Terzaghi's heave: with the issue's numbers the prism gradient is about twice i_c = 1.008,
     so the soil next to the pile downstream rises.  Checked on the initial top layer within 2 cm
-    of the pile face: in the issue's run it rises from one 0.05 s sample to the next, by more than 0.5 dx by 0.5 s
-    and 1 dx by 1 s (measured 9.0 and 14.4 mm), while the upstream surface does not rise (it
-    sinks, the soil flowing down and under the pile tip: measured -15.4 mm at 1 s; bound: below
-    +0.1 dx at every sample).  Where FS = i_c / i_p exceeds 1 nothing heaves: the same soil at dh = 0.05 m
-    (FS ~ 2.5) and the heavy soil at dh = 0.25 m (i_c = 4, FS ~ 1.9) move by less than 0.1 dx on
-    both sides (measured < 0.3 mm; the bound of the still-water case)."""
+    of the pile face: in the issue's run it rises from one 0.05 s sample to the next, by more
+    than 0.5 dx by 0.5 s and 1 dx by 1 s, while the upstream surface does not rise (it sinks, the
+    soil flowing down and under the pile tip; bound: below +0.1 dx at every sample).  Where
+    FS = i_c / i_p exceeds 1 nothing heaves: the same soil at dh = 0.05 m (FS ~ 2.5) and the heavy
+    soil at dh = 0.25 m (i_c = 4, FS ~ 1.9) move by less than 0.1 dx on both sides (the bound of
+    the still-water case).  The rises at 1 s are printed."""
     rise_dn, rise_up, t = issue[:, COLS["rise_dn"]], issue[:, COLS["rise_up"]], issue[:, COLS["t"]]
     assert np.all(np.diff(rise_dn[4::5]) > 0.0) and rise_dn[0] > 0.0, rise_dn[4::5]   # every 0.05 s
     assert rise_dn[np.argmin(np.abs(t - 0.5))] > 0.5 * DX and rise_dn[-1] > DX, rise_dn

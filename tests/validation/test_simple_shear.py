@@ -19,9 +19,9 @@ top and bottom, where the kernel is truncated).
   on the analytical line sqrt(J2) = k_c - alpha_phi I1 within 2 %, and a straight-line fit of
   the three end points (I1, sqrt(J2)) of each cohesion returns alpha_phi and k_c within 2 % of
   the inputs (k_c = 0 for c = 0: |k_c| within 2 % of the largest sqrt(J2) of the fit).  2 % is
-  the issue's tolerance (measured: alpha_phi and k_c to 1e-10 relative, every end point on the
-  line to 1e-9: the scaling-back return keeps I1 and lands exactly on the surface, and simple
-  shear at psi = 0 does not change I1).
+  the issue's tolerance; the end points are expected on the line to round-off, since the
+  scaling-back return keeps I1 and lands exactly on the surface, and simple shear at psi = 0
+  does not change I1.
 """
 import math
 

@@ -88,7 +88,7 @@ def test_darcy_with_substeps():
 def test_scour_startup_gradients_with_and_without_substeps(tmp_path):
     """Scour case B1 at dx = 0.01 m, its shipped seepage start-up (no jet), run single-rate and
     with the shipped 4 substeps: the steady gradients under the shoulder (means over the last
-    0.2 s) agree within 3 % (measured: i_y 0.1177 and 0.1187, i_x 0.1728 and 0.1725)."""
+    0.2 s) agree within 3 % (both are printed)."""
     from .scour_runs import run_cases, start_up_mean
 
     runs = run_cases(tmp_path, {f"k{k}": ("B1", ("--set", "scour.overflow_flux=0", "scour.overflow_time=0.05",
