@@ -2,7 +2,6 @@
 # Every target that needs Python first runs scripts/bootstrap.sh (quick once done).
 
 PY        := .venv/bin/python
-REF_CSV   ?= ../shared/reference/martin_moyce_1952_front.csv
 DEMO_OUT  ?= results/dam_break
 BENCH_ARGS ?=
 ASAN_DETECT_LEAKS ?= 1
@@ -30,7 +29,7 @@ setup:
 
 demo: setup
 	$(PY) -m scoursph run config/dam_break.yaml --out $(DEMO_OUT)
-	$(PY) -m scoursph.plots $(DEMO_OUT)/dam_break.h5 $(REF_CSV) $(DEMO_OUT)/front.png
+	$(PY) -m scoursph.plots $(DEMO_OUT)/dam_break.h5 $(DEMO_OUT)/front.png
 
 test: setup
 	$(PY) -m pytest -q tests

@@ -16,4 +16,4 @@ simulate:
   checkpoint_every: 2000      # [steps]
 measure:
   quantity: dam_break_front
-  reference: ../shared/reference/martin_moyce_1952_front.csv
+  reference: martin_moyce_1952_front.csv   # packaged (scoursph.reference)

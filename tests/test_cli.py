@@ -11,12 +11,12 @@ import pytest
 import yaml
 
 import scoursph
-from scoursph import analysis, bench, cli
+from scoursph import analysis, bench, cli, reference
 from scoursph.plots import plot_dambreak_front
 
 from scenes import DAM_BREAK_YAML, REPO, tank_scene
 
-REF_CSV = REPO.parent / "shared" / "reference" / "martin_moyce_1952_front.csv"
+REF_CSV = reference.path(reference.DAM_BREAK_FRONT)
 
 
 @pytest.fixture
@@ -120,6 +120,7 @@ def test_dambreak_front_of_a_run(tmp_path):
     assert Z[0] == pytest.approx((0.6 - 0.02) / a) and np.all(np.diff(Z) >= 0)
     png = plot_dambreak_front(path, REF_CSV, tmp_path / "front.png")
     assert png.stat().st_size > 10_000
+    assert plot_dambreak_front(path, None, tmp_path / "front_packaged.png").stat().st_size > 10_000
 
 
 def test_bench_small(tmp_path):

@@ -77,3 +77,37 @@ def test_reduce_keeps_failed_and_missing_cases(tmp_path):
     assert [r["status"] for r in rows] == ["completed", "unstable", "missing"]
     assert rows[1]["message"] == "boom" and "no measurement" in rows[2]["message"]
     assert rows[0]["particle_steps_per_s"] == 500.0 and math.isnan(rows[2]["front_error"])
+
+
+def _scour_study(measure: dict) -> dict:
+    return {"study": dict(name="t", scene=str(REPO / "config" / "scour" / "B1.yaml"), design="cases",
+                          cases={"B1": {"head_difference": 0.05}}), "measure": measure}
+
+
+@pytest.mark.parametrize("cfg, key", [
+    (_scour_study({"quantity": "scour", "reference": "martin_moyce_1952_front.csv"}), "measure.reference"),
+    (_scour_study({"quantity": "scour", "error_window": [0.4, 2.5]}), "measure.error_window"),
+    (study(design="cases", cases={"a": {"spacing": 0.04}}) | {"measure": {"quantity": "dam_break_front",
+                                                                          "bed_neighbours": 3}},
+     "measure.bed_neighbours"),
+    (_scour_study({"quantity": "scour", "bed_neighbours": 9}), "measure.bed_neighbours"),
+    (_scour_study({"quantity": "erosion"}), "measure.quantity"),
+], ids=["scour_reference", "scour_error_window", "dam_break_bed_neighbours", "bed_neighbours_range",
+        "unknown_quantity"])
+def test_measure_keys_belong_to_their_quantity(cfg, key):
+    """The measure section takes the keys of its quantity only; each error names the key."""
+    from scoursph.study import config_errors
+    msg = config_errors(cfg)
+    assert msg.startswith(key + ":"), msg
+
+
+def test_measure_sections_of_both_quantities_are_valid():
+    import jsonschema
+    import yaml
+
+    from scoursph.study import study_schema_text
+    valid = jsonschema.Draft202012Validator(yaml.safe_load(study_schema_text())).is_valid
+    assert valid(_scour_study({"quantity": "scour", "bed_neighbours": 3}))
+    ok = study(design="cases", cases={"a": {"spacing": 0.04}})
+    ok["measure"].update(reference="martin_moyce_1952_front.csv", error_window=[0.4, 1.2], t_bar=0.05)
+    assert valid(ok)

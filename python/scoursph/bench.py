@@ -3,8 +3,7 @@
 For each size (fluid particle count N, spacing a / sqrt(N) for the a = 0.6 m column of
 config/dam_break.yaml) and thread count, the first ``window`` simulated seconds are timed with
 output off.  Particle-steps/s counts every real particle (fluid + wall) per step, over the wall
-time of the stepping alone (``Simulation.wall_time``), as the speed peers in
-shared/peers/README.md do.  Then, on 2 threads, each size runs to T = t sqrt(g/a) = 2.5 and
+time of the stepping alone (``Simulation.wall_time``), as PySPH and DualSPHysics count it.  Then, on 2 threads, each size runs to T = t sqrt(g/a) = 2.5 and
 the front Z = z/a, sampled every 0.01 in T, is compared with the reference points in
 0.4 <= T <= 2.5 (analysis.front_error, each point with its +-0.05 error bar in T, as in the
 validation test): the largest relative error is reported with the wall time of that run.
@@ -22,6 +21,7 @@ from typing import Callable, Sequence
 
 import numpy as np
 
+from . import reference
 from .analysis import dambreak_scales, front_error, front_position, load_front_reference
 from .config import load_config
 from .errors import SimulationUnstable
@@ -148,10 +148,8 @@ def run_bench(sizes: Sequence[int] | None = None, threads: Sequence[int] = (1, 2
     """Timing runs for every (size, threads) and a full accuracy run per size (see module doc).
     ``partial`` is called with the result so far after every run (to save long benchmarks)."""
     config = _find(config, "config/dam_break.yaml")
-    ref_path = _find(ref_csv, "../shared/reference/martin_moyce_1952_front.csv")
-    ref = load_front_reference(ref_path) if ref_path.exists() else None
-    if ref is None:
-        log(f"bench: reference {ref_path} not found; front errors are not computed")
+    ref_path = Path(ref_csv) if ref_csv is not None else reference.path(reference.DAM_BREAK_FRONT)
+    ref = load_front_reference(ref_path)
     sizes = list(sizes) if sizes else list(QUICK_SIZES if quick else SIZES)
     width, _, _ = dambreak_scales(load_config(config))
     result = dict(benchmark="dam_break", config=str(config), reference=str(ref_path) if ref else None,

@@ -17,15 +17,12 @@ Cases and error norms (the measurement of the matching test in tests/validation)
   against Prandtl (1920), q_u the mean footing pressure over settlement 0.1-0.2 B
   (scoursph.bearing.cohesive_prandtl; half domain where B/2 is a whole number of spacings).
   Each run also records q_u, ratio = q_u / ((2 + pi) c) and depth_corrected (the same window
-  with Brinch Hansen's depth factor 1 + 0.4 s/B taken out) in the JSON.  This error does not
-  shrink with dx: ratio = 1.037, 1.076, 1.090 at dx = 0.01, 0.005, 0.0025 m (increments 0.039,
-  0.014), depth_corrected 0.977, 1.016, 1.030.  The SPH q_u rises towards a value some 10 %
-  above Prandtl's, most of the gap the embedment of the footing by 0.1-0.2 B in the window,
-  which Prandtl's surface footing lacks; the observed order (-0.64) is negative, not an order of
-  convergence to Prandtl.  The JSON's ``surface`` is the quantity Prandtl's solution gives, the
-  plastic branch extrapolated to zero settlement (scoursph.bearing.surface_pressure): 0.908,
-  0.992, 1.018 at the three spacings, the comparison of test_bearing_capacity.py's convergence
-  check.
+  with Brinch Hansen's depth factor 1 + 0.4 s/B taken out) in the JSON.  The window's q_u
+  includes the footing's embedment of 0.1-0.2 B, which Prandtl's surface footing lacks, so this
+  error need not fall with dx and its observed order is not an order of convergence to Prandtl.
+  The JSON's ``surface`` is the quantity Prandtl's solution gives, the plastic branch
+  extrapolated to zero settlement (scoursph.bearing.surface_pressure), the comparison of
+  test_bearing_capacity.py's convergence check.
 
 * Darcy permeameter (config/validation/seepage_darcy.yaml, L = 0.5 m, k = 1 cm/s, water and soil
   coupled): |k/k_input - 1| with k = q / i at mid-column (seepage.permeameter, as
@@ -39,7 +36,7 @@ order p is the least-squares slope of log(error) against log(dx).
 
 Adding a case: one function ``name(dx) -> dict`` (keys spacing, particles, steps, wall_s, error,
 status, more allowed) decorated with ``@case("name", "error norm")``, and its spacings under
-bench.accuracy in config/schemas/config.schema.yaml (a default grid; a study config may set it).
+bench.accuracy in the study schema (schemas/study.schema.yaml; a default grid; a study config may set it).
 """
 from __future__ import annotations
 
@@ -51,6 +48,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from . import bearing as _bearing
+from . import reference
 from .analysis import couette_startup, load_front_reference, load_reference_csv, shepard_cubic
 from .bench import _find, _load_average, _machine, full_run, seepage_run
 from .errors import SimulationUnstable
@@ -60,7 +58,6 @@ from .simulation import Simulation, set_threads
 THREADS = 2
 COUETTE_TIMES = (0.0225, 0.045, 0.1125, 0.225, 0.6)  # [s], as tests/validation/test_couette_poiseuille.py
 CAVITY_TIMES = np.linspace(10.0, 15.0, 11)          # [s], as tests/validation/test_cavity.py
-REFERENCE = "../shared/reference"
 DARCY_T_END = 3.0                                   # [s] simulated; k is averaged over its second half
 
 CASES: dict[str, tuple[Callable[[float], dict], str]] = {}   # name -> (run at dx [m], error norm)
@@ -77,7 +74,7 @@ def case(name: str, norm: str):
 
 @case("dam_break", "max relative front error vs Martin & Moyce (1952), 0.4 <= T <= 2.5")
 def dam_break(dx: float) -> dict:
-    ref = load_front_reference(_find(None, f"{REFERENCE}/martin_moyce_1952_front.csv"))
+    ref = load_front_reference(reference.path("martin_moyce_1952_front.csv"))
     r = full_run(_find(None, "config/dam_break.yaml"), dx, 2.5, ref)
     return dict(spacing=dx, particles=r["particles"], steps=r["steps"], wall_s=r["wall_s"],
                 error=r["max_rel_front_error"], status=r["status"])
@@ -110,8 +107,8 @@ def couette(dx: float) -> dict:
 
 @case("cavity", "max |centreline velocity - Ghia et al. (1982)| / U, t = 10..15 s mean")
 def cavity(dx: float) -> dict:
-    gu = load_reference_csv(_find(None, f"{REFERENCE}/ghia_1982_re100_u.csv"))
-    gv = load_reference_csv(_find(None, f"{REFERENCE}/ghia_1982_re100_v.csv"))
+    gu = load_reference_csv(reference.path("ghia_1982_re100_u.csv"))
+    gv = load_reference_csv(reference.path("ghia_1982_re100_v.csv"))
     iu, iv = (gu["y"] > 0) & (gu["y"] < 1), (gv["x"] > 0) & (gv["x"] < 1)
     h = 1.2 * dx  # particles.h_factor of cavity.yaml
 

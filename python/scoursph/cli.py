@@ -216,7 +216,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--quick", action="store_true", help="only the two smallest sizes (no 57,600-particle runs)")
     b.add_argument("--config", metavar="YAML", help="dam-break config (default config/dam_break.yaml)")
     b.add_argument("--ref", metavar="CSV", help="Martin & Moyce front data "
-                                                "(default ../shared/reference/martin_moyce_1952_front.csv)")
+                                                "(default: the packaged martin_moyce_1952_front.csv)")
     b.add_argument("--window", type=float, default=0.1, metavar="S", help="simulated seconds timed (default 0.1)")
     b.add_argument("--t-full", type=float, default=2.5, metavar="T", help="end of the full run in T = t sqrt(g/a)")
     b.add_argument("--soil", action="store_true",

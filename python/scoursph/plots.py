@@ -1,6 +1,7 @@
 """Figures of runs against their references (matplotlib, written to files).
 
-Command line: ``python -m scoursph.plots RUN REF_CSV OUT_PNG`` draws the dam-break front.
+Command line: ``python -m scoursph.plots RUN OUT_PNG [--ref REF_CSV]`` draws the dam-break front
+against the packaged Martin & Moyce (1952) data (scoursph.reference) or ``REF_CSV``.
 """
 from __future__ import annotations
 
@@ -10,14 +11,15 @@ from pathlib import Path
 
 import numpy as np
 
+from . import reference
 from .analysis import dambreak_front, dambreak_scales, front_error, load_front_reference
 from .reader import open_run
 
 
-def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike,
+def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike | None,
                         out_png: str | os.PathLike) -> Path:
     """Surge front Z = z/a against T = t sqrt(g/a) of a dam-break run, with the Martin & Moyce
-    (1952) data of ``ref_csv``; the legend gives the largest relative error for 0.4 <= T <= 2.5
+    (1952) data of ``ref_csv`` (None: the packaged file); the legend gives the largest relative error for 0.4 <= T <= 2.5
     (analysis.front_error: each reference point with its +-0.05 error bar in T)."""
     import matplotlib
     matplotlib.use("Agg")
@@ -25,7 +27,7 @@ def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike,
 
     run = open_run(run_path)
     T, Z = dambreak_front(run)
-    ref_T, ref_Z = load_front_reference(ref_csv)
+    ref_T, ref_Z = load_front_reference(ref_csv or reference.path(reference.DAM_BREAK_FRONT))
     err = front_error(T, Z, ref_T, ref_Z)
     a, _, _ = dambreak_scales(run.config)
     dx = run.config.get("particles", {}).get("spacing")
@@ -57,10 +59,11 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m scoursph.plots",
                                  description="Dam-break surge front against Martin & Moyce (1952).")
     ap.add_argument("run", help="run output (.h5, .h5.part or its directory)")
-    ap.add_argument("ref_csv", help="reference CSV with columns T,Z")
     ap.add_argument("out_png", help="figure to write")
+    ap.add_argument("--ref", metavar="REF_CSV", help="reference CSV with columns T,Z "
+                    f"(default: the packaged {reference.DAM_BREAK_FRONT})")
     args = ap.parse_args(argv)
-    out = plot_dambreak_front(args.run, args.ref_csv, args.out_png)
+    out = plot_dambreak_front(args.run, args.ref, args.out_png)
     print(f"figure: {out}")
     return 0
 
@@ -107,7 +110,7 @@ def _front(plt, ds, ref_csv, out):
         T, Z = ds["T"].isel(case=k).values, ds["Z"].isel(case=k).values
         ok = np.isfinite(T) & np.isfinite(Z)
         ax.plot(T[ok], Z[ok], "-", lw=1.2, label=str(case) + ("" if st == "completed" else f" ({st})"))
-    ref_T, ref_Z = load_front_reference(ref_csv)
+    ref_T, ref_Z = load_front_reference(ref_csv or reference.path(reference.DAM_BREAK_FRONT))
     ax.plot(ref_T, ref_Z, "ko", mfc="none", label="Martin & Moyce (1952)")
     ax.set_xlabel(label_from_attrs(ds["T"]))
     ax.set_ylabel(label_from_attrs(ds["Z"]))
@@ -301,8 +304,9 @@ def scour_snapshots(h5: str | os.PathLike, out: str | os.PathLike, times=(0.5, 1
     return Path(out)
 
 
-def study_figures(study_nc: str | os.PathLike, ref_csv: str | os.PathLike, outputs: dict) -> list[Path]:
-    """Draw the named study figures (front, sensitivity, convergence) into outputs[name]."""
+def study_figures(study_nc: str | os.PathLike, ref_csv: str | os.PathLike | None, outputs: dict) -> list[Path]:
+    """Draw the named study figures into outputs[name]; ``ref_csv`` is the front figure's
+    reference (None: the packaged Martin & Moyce data; the scour figures take none)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

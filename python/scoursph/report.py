@@ -1,6 +1,9 @@
 """The study report: results/report.md with the summary table, failed cases and every figure.
 
-Figures are linked relative to the report, so results/ is self-contained (copy it whole).
+The summary table speaks the user's units: lengths in cm (the particle spacing in mm),
+dimensionless numbers such as hydraulic gradients to 3 significant figures; results/summary.csv
+keeps SI.  Figures are linked relative to the report, so results/ is self-contained (copy it
+whole).
 """
 from __future__ import annotations
 
@@ -13,9 +16,57 @@ from typing import Mapping, Sequence
 import xarray as xr
 
 
-def _table(rows: list[dict], keys: Sequence[str]) -> str:
-    head = "| " + " | ".join(keys) + " |\n|" + "---|" * len(keys) + "\n"
-    return head + "".join("| " + " | ".join(str(r.get(k, "")) for k in keys) + " |\n" for r in rows)
+SHOWN_UNITS = {"m": ("cm", 100.0)}          # SI unit -> (unit shown, factor)
+SHOWN_AS = {"particle_spacing": ("mm", 1000.0), "spacing": ("mm", 1000.0)}   # column -> (unit, factor)
+COUNTS = ("particles", "steps")
+
+
+def _shown(key: str, si_units: str) -> tuple[str, float]:
+    """The unit a column is shown in and the factor from SI."""
+    return SHOWN_AS.get(key) or SHOWN_UNITS.get(si_units, (si_units, 1.0))
+
+
+def _cell(key: str, text: str, factor: float) -> str:
+    """A summary.csv value as shown: counts as integers, other numbers to 3 significant figures
+    after conversion, text as it is."""
+    try:
+        x = float(text)
+    except ValueError:
+        return text
+    if x != x:
+        return "–"
+    if key in COUNTS:
+        return f"{x:,.0f}"
+    return f"{x * factor:#.3g}"
+
+
+def _table(rows: list[dict], keys: Sequence[str], units: Mapping[str, str]) -> str:
+    """The summary as a Markdown table, each numeric column in its shown unit (in its header)."""
+    shown = {k: _shown(k, units.get(k, "")) for k in keys}
+    head = [k + (f" [{shown[k][0]}]" if shown[k][0] not in ("", "1") else "") for k in keys]
+    lines = ["| " + " | ".join(head) + " |", "|" + "---|" * len(keys)]
+    lines += ["| " + " | ".join(_cell(k, str(r.get(k, "")), shown[k][1]) for k in keys) + " |" for r in rows]
+    return "\n".join(lines) + "\n"
+
+
+def _resolution(rows: list[dict]) -> str:
+    """A sentence with the particle spacing and particle count of the cases."""
+    def values(k):
+        out = []
+        for r in rows:
+            try:
+                x = float(r.get(k, "nan"))
+            except ValueError:
+                continue
+            if x == x:
+                out.append(x)
+        return out
+    dx, n = values("particle_spacing"), values("particles")
+    if not dx or not n:
+        return ""
+    dxs = ", ".join(f"{1000 * d:.3g}" for d in sorted(set(dx)))
+    count = f"{min(n):,.0f}" if min(n) == max(n) else f"{min(n):,.0f} to {max(n):,.0f}"
+    return f"Particle spacing {dxs} mm; {count} particles per case (per case in the table)."
 
 
 def write_markdown_report(summary_csv: str | os.PathLike, study_nc: str | os.PathLike,
@@ -33,10 +84,9 @@ def write_markdown_report(summary_csv: str | os.PathLike, study_nc: str | os.Pat
              f"Base scene `{study['scene']}`, design `{study['design']}`, {len(rows)} cases "
              f"({len(rows) - len(failed)} completed, {len(failed)} failed or missing). "
              f"Generated {_dt.datetime.now(_dt.timezone.utc).isoformat(timespec='seconds')} "
-             f"from `{summary_csv}` and `{study_nc}`.", "", "## Summary", "",
-             _table(rows, keys), "Columns: " + "; ".join(
-                 f"`{k}` {names.get(k, k)}" + (f" [{units[k]}]" if units.get(k) not in (None, "", "1") else "")
-                 for k in keys if k in names) + ".", ""]
+             f"from `{summary_csv}` and `{study_nc}`. " + _resolution(rows), "", "## Summary", "",
+             _table(rows, keys, units), "Columns: " + "; ".join(
+                 f"`{k}` {names.get(k, k)}" for k in keys if k in names) + ".", ""]
     lines += ["## Failed or missing cases", ""]
     lines += [f"- **{r['case']}**: {r['status']}: {r.get('message', '')}" for r in failed] or ["None."]
     lines += ["", "## Figures", ""]

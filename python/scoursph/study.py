@@ -2,7 +2,7 @@
 
 A study names a base scene config and the *axes* it varies.  Each axis is a named parameter
 with a unit (``AXES``) that maps onto one dotted key of the scene config, so adding an axis is
-one entry here and one in config/schemas/config.schema.yaml.  Designs:
+one entry here and one in the study schema (schemas/study.schema.yaml).  Designs:
 
 * ``full_factorial``: every combination of the axis values;
 * ``one_at_a_time``: the ``base`` case, then each axis varied alone around it;
@@ -218,6 +218,12 @@ class Study:
         return p
 
 
+def study_schema_text() -> str:
+    """The JSON Schema of a study config (``schemas/study.schema.yaml``, package data)."""
+    from importlib import resources
+    return resources.files("scoursph").joinpath("schemas/study.schema.yaml").read_text()
+
+
 def config_errors(config: Mapping, schema_path: str | Path | None = None) -> str:
     """Every violation of the study schema, each starting with its dotted key."""
     import jsonschema
@@ -225,8 +231,7 @@ def config_errors(config: Mapping, schema_path: str | Path | None = None) -> str
 
     from .config import _describe, _key
 
-    path = Path(schema_path) if schema_path else Path(__file__).resolve().parents[2] / "config/schemas/config.schema.yaml"
-    schema = yaml.safe_load(path.read_text())
+    schema = yaml.safe_load(Path(schema_path).read_text() if schema_path else study_schema_text())
     errs = sorted(jsonschema.Draft202012Validator(schema).iter_errors(config), key=lambda e: list(map(str, e.absolute_path)))
     return "; ".join(_describe(e) for e in errs[:5]) or "the config does not match its schema"
 

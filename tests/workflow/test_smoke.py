@@ -1,5 +1,7 @@
-"""The smoke study (config/smoke.yaml) from start to finish, the HTML report, and a study with
-a case that goes unstable (reported as failed in the summary, the others finish)."""
+"""The smoke study (config/smoke.yaml) and the two-case scour smoke study
+(config/smoke_scour.yaml) from start to finish, each in a copy of the project that has nothing
+beside it (isolated_repo), the HTML report, and a study with a case that goes unstable
+(reported as failed in the summary, the others finish)."""
 import csv
 
 import numpy as np
@@ -16,9 +18,9 @@ def read_csv(p):
         return list(csv.DictReader(f))
 
 
-def test_smoke_study_end_to_end(need_snakemake, tmp_path):
-    cfg = study_config()
-    r = snakemake(tmp_path, cfg)
+def test_smoke_study_end_to_end(need_snakemake, isolated_repo, tmp_path):
+    cfg = study_config(isolated_repo / "config" / "smoke.yaml", isolated_repo)
+    r = snakemake(tmp_path, cfg, repo=isolated_repo)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     res = tmp_path / "results"
     cases = list(Study(cfg, REPO).cases)
@@ -45,7 +47,7 @@ def test_smoke_study_end_to_end(need_snakemake, tmp_path):
         assert not (res / "cases" / c / f"{c}.ckpt").exists()
     assert (res / "logs" / "simulate" / f"{cases[0]}.log").read_text().count("wall time:") == 1
     assert (res / "benchmarks" / "simulate" / f"{cases[0]}.tsv").exists()
-    r = snakemake(tmp_path, cfg, "--report", "results/report.html")
+    r = snakemake(tmp_path, cfg, "--report", "results/report.html", repo=isolated_repo)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     assert (res / "report.html").stat().st_size > 100_000
 
@@ -70,12 +72,12 @@ def test_failed_case_is_listed_in_the_summary(need_snakemake, tmp_path):
         assert np.isnan(ds["Z"].sel(case="too_soft").values[-1])  # stopped early: no later frames
 
 
-def test_scour_smoke_study_end_to_end(need_snakemake, tmp_path):
+def test_scour_smoke_study_end_to_end(need_snakemake, isolated_repo, tmp_path):
     """The scour pipeline (config/smoke_scour.yaml: cases A and B1 at 0.02 m, 0.3 s): per-case
     netCDF with the scour series and gradients, study.nc over (case, time) with the axes as
     coordinates, the summary with SD_max, SW_max and (i_y)_max, every figure and snapshot."""
-    cfg = study_config(REPO / "config" / "smoke_scour.yaml")
-    r = snakemake(tmp_path, cfg)
+    cfg = study_config(isolated_repo / "config" / "smoke_scour.yaml", isolated_repo)
+    r = snakemake(tmp_path, cfg, repo=isolated_repo)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     res = tmp_path / "results"
     with xr.open_dataset(res / "cases" / "B1" / "measure.nc", engine="h5netcdf") as ds:

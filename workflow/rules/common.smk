@@ -7,20 +7,35 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
+from scoursph import reference
 from scoursph.errors import ConfigError
 from scoursph.study import Study, config_errors
 
-SCHEMA = "../../config/schemas/config.schema.yaml"
+# the study schema is package data (config/schemas/config.schema.yaml links to it)
+SCHEMA = str(Path(reference.__file__).parent / "schemas" / "study.schema.yaml")
 # the interpreter running Snakemake (with scoursph installed) runs the shell commands too
 PYTHON = sys.executable
 
 try:
     validate(config, SCHEMA)
 except WorkflowError:
-    schema_file = Path(workflow.basedir) / "config" / "schemas" / "config.schema.yaml"
-    raise WorkflowError(f"config error: {config_errors(config, schema_file)}") from None
+    raise WorkflowError(f"config error: {config_errors(config, SCHEMA)}") from None
 try:
     STUDY = Study(config)
+    # the files a quantity compares with: the dam-break front's reference, nothing for scour
+    REFERENCE_INPUT = (
+        dict(
+            reference=str(
+                reference.resolve(
+                    config["measure"]["reference"],
+                    workflow.basedir,
+                    key="measure.reference",
+                )
+            )
+        )
+        if config["measure"]["quantity"] == "dam_break_front"
+        else {}
+    )
 except ConfigError as e:
     raise WorkflowError(f"config error: {e}") from None
 
@@ -55,6 +70,10 @@ def case_signature(wildcards):
         ),
         sort_keys=True,
     )
+
+
+def reference_input(wildcards):
+    return REFERENCE_INPUT
 
 
 def case_values(wildcards):

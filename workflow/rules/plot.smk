@@ -3,8 +3,8 @@
 
 rule plot:
     input:
+        unpack(reference_input),
         nc="results/study.nc",
-        reference=config["measure"]["reference"],
     output:
         [
             report(f, caption=f"../report/{Path(f).stem}.rst", category="Figures")

@@ -49,9 +49,9 @@ rule simulate:
 
 rule measure:
     input:
+        unpack(reference_input),
         h5="results/cases/{case}/{case}.h5",
         summary="results/cases/{case}/run.json",
-        reference=config["measure"]["reference"],
     output:
         nc="results/cases/{case}/measure.nc",
     log:

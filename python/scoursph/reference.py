@@ -1,0 +1,51 @@
+"""The published reference data that the package carries (``scoursph/data/reference/``).
+
+Each file opens with its provenance header: the quantity and units, the original publication
+(table or figure) and how the numbers were obtained.  The files are package data, found through
+``importlib.resources``, so an installed package reads them as well as a source checkout.
+
+- ``martin_moyce_1952_front.csv``, ``martin_moyce_1952_height.csv``: dam-break surge front and
+  residual height (Martin & Moyce 1952, square column);
+- ``ghia_1982_re100_u.csv``, ``ghia_1982_re100_v.csv``: lid-driven cavity centre-line velocities
+  at Re = 100 (Ghia, Ghia & Shin 1982, Tables I and II);
+- ``aluminium_rod_collapse.yaml``: run-out laws of planar aluminium-rod column collapses
+  (Nguyen, Bui & Fukagawa 2015);
+- ``lube_2005_collapse.md``: notes on the published granular-collapse run-out laws.
+"""
+from __future__ import annotations
+
+import os
+from importlib import resources
+from pathlib import Path
+
+from .errors import ConfigError
+
+DAM_BREAK_FRONT = "martin_moyce_1952_front.csv"
+
+
+def names() -> list[str]:
+    """The packaged reference files, sorted."""
+    folder = resources.files("scoursph") / "data" / "reference"
+    return sorted(p.name for p in folder.iterdir() if p.is_file())
+
+
+def path(name: str) -> Path:
+    """Filesystem path of the packaged reference file ``name`` (one of :func:`names`)."""
+    if name not in names():
+        raise ConfigError(f"no packaged reference data '{name}' (packaged: {', '.join(names())})")
+    with resources.as_file(resources.files("scoursph") / "data" / "reference" / name) as p:
+        return Path(p)
+
+
+def resolve(value: str | os.PathLike, root: str | os.PathLike = ".", key: str = "reference") -> Path:
+    """The file a config's reference entry ``value`` means: the name of a packaged reference file
+    (:func:`names`), or else a path, relative to ``root`` unless absolute, that must exist.
+    A ConfigError names ``key`` when it is neither."""
+    text = os.fspath(value)
+    if text in names():
+        return path(text)
+    p = Path(text) if Path(text).is_absolute() else Path(root) / text
+    if p.is_file():
+        return p.resolve()
+    raise ConfigError(f"{key}: '{text}' is neither a packaged reference file ({', '.join(names())}) "
+                      f"nor an existing file (looked for {p})")
