@@ -99,6 +99,8 @@ def measure_case(h5: str | os.PathLike, run_summary: str | os.PathLike, case: st
     for a, v in values.items():
         ds.coords[a] = xr.Variable((), _axis_value(a, v), attrs=axis_attrs(a))
     run = open_run(h5)
+    dx = run.config.get("particles", {}).get("spacing", math.nan)
+    ds["particle_spacing"] = _var((), float(dx), "m", "particle spacing")
     ds.attrs.update(case=case, study=study, quantity=q, status=summ["status"], message=summ.get("message", ""),
                     source="scoursph SPH engine", history=_history("measure"),
                     config_hash=config_hash(run.config), axes=" ".join(values))
