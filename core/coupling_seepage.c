@@ -24,9 +24,9 @@
  * Representation of the pore water (superficial velocity): a water particle keeps its own
  * density rho_w, Tait pressure and volume everywhere, and inside the soil moves with the Darcy
  * flux relative to the skeleton, v_a = v_s + q = v_s + n (v_w - v_s).  So water crossing a soil
- * surface neither changes volume nor needs rearranging (an apparent density n rho_w with the
- * porosity in the equation of state was tried first: water leaving the soil must then pack
- * 1/n times denser and the stiff Tait law turned the lag into suction jets).  The particle stands
+ * surface neither changes volume nor needs rearranging (with an apparent density n rho_w and the
+ * porosity in the equation of state instead, water leaving the soil would have to pack 1/n
+ * times denser, and the stiff Tait law turns the lag into suction jets).  The particle stands
  * for the pore water of its volume: it weighs n_a m_a g, keeps n_a of its internal force A_a
  * (pressure, viscosity, artificial viscosity of fluid_wcsph, ~ -grad p / rho_w per unit mass)
  * and hands F_a = (1 - n_a) m_a A_a to the skeleton.  Its inertia is m_a rather than n_a m_a: the
@@ -39,13 +39,13 @@
  *   porosity at water particle a: n_a = 1 - (1 - nbar_a) chi_a (see fill_record)
  *   pore pressure on the skeleton: soil i gets sum_a F_a V_i W_ia / S_a, S_a = sum_i V_i W_ia,
  *     i.e. -(1 - n) grad p per unit volume.
- *   drag (the issue's pair form with the pore water's mass n_a m_a and f_ia = gamma_w n (v_w - v_s)/k
+ *   drag (a pair form with the pore water's mass n_a m_a and f_ia = gamma_w n (v_w - v_s)/k
  *     = gamma_w (v_a - v_i)/k): soil i gains sum_a n_a m_a f_ia W_ia / (rho_i rho_a), water a loses
  *     sum_i m_i f_ia W_ia n_a / (rho_i rho_a), each W_ia weighted by omega_a = chi_a / S_a so that
  *     the water's total drag is the continuum n f chi_a even where a wall truncates its soil
- *     kernel (without it the water ran 9 % fast along the walls of a permeameter); pair
- *     coefficient C_ia = (gamma_w/k) n_a omega_a V_a V_i W_ia [kg s-1 per unit depth], force
- *     C_ia (v_a - v_i).
+ *     kernel (an unweighted sum loses the truncated part, and the water flows too fast along
+ *     walls); pair coefficient C_ia = (gamma_w/k) n_a omega_a V_a V_i W_ia [kg s-1 per unit
+ *     depth], force C_ia (v_a - v_i).
  *
  * Stiff drag: the explicit limit dt < k / (g n) is far below the CFL step for small k, so the drag
  * is not part of the leapfrog accelerations.  Each kick of length tau (integrator_leapfrog.c)
@@ -221,11 +221,6 @@ static inline int source_code(const struct sim *s, long j)
 #define SEEP_SRC(sf) ((long)((sf) >> 3))
 #define SEEP_FLIP(sf) ((sf) & 3)
 #define SEEP_GHOST(sf) ((sf) & 4)
-
-static inline int is_pair(int ta, int tb)
-{
-    return (ta == SPH_FLUID && tb == SPH_SOIL) || (ta == SPH_SOIL && tb == SPH_FLUID);
-}
 
 /* Porosity seen by water: n_a = 1 - (1 - nbar_a) chi_a, with nbar_a the Shepard mean of the
  * skeleton's porosity n_i = 1 - (1 - n0) rho_i / rho_s0 (exactly n0 in undisturbed soil, whatever

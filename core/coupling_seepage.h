@@ -25,7 +25,10 @@ struct seep_view {
     struct seep_vrec *rec;
     double *v;              /* SEEP_VIEW_SOIL: V = m / rho; SEEP_VIEW_WALL: m / rho0 */
     double *nf;             /* SEEP_VIEW_SOIL: 1 - vs_frac rho */
-    int *sf;                /* SEEP_VIEW_SOIL: source slot << 2 | flip bits of the record's slot */
+    int *sf;                /* SEEP_VIEW_SOIL: the record's slot as src << 3 | ghost << 2 | flip, with
+                             * src the real slot behind it, ghost 1 for a ghost slot (mirror or
+                             * periodic image) and flip its velocity flips (bit 0: vx negated,
+                             * bit 1: vy negated; 0 for a real slot) */
 };
 
 /* A view of the last coupling_seepage_pairs, NULL without coupling. */

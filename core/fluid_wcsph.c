@@ -24,11 +24,11 @@
  *   beta = min(beta_max, 1 + d_B/d_A) (beta_max = 1.5 in REF2, REF4).  Each wall particle
  *   takes the pressure of the fluid around it, kernel-averaged, plus the hydrostatic part
  *   (REF5 Eq. 27):  p_w = [sum_f p_f W_wf + g . sum_f rho_f (x_w - x_f) W_wf] / sum_f W_wf,
- *   and the density of that pressure from the inverse Tait equation (REF5 Eq. 28).  Taking the
- *   pressure of each interacting fluid particle pair by pair (REF4) was tried and found
- *   unstable in a tank at rest.  A wall pushes but never pulls: p_w >= 0, and in wall pairs
- *   the fluid's own pressure is clipped at zero too, else tension at a free-surface front
- *   sucks fluid through the wall.
+ *   and the density of that pressure from the inverse Tait equation (REF5 Eq. 28), not the
+ *   pressure of each interacting fluid particle pair by pair (REF4), which is unstable in a
+ *   tank at rest.  A wall pushes but never pulls: p_w >= 0, and in wall pairs the fluid's own
+ *   pressure is clipped at zero too, else tension at a free-surface front sucks fluid through
+ *   the wall.
  * REF5 Adami, Hu & Adams (2012), J. Comput. Phys. 231:7057.
  *
  * Data layout: every rate evaluation first packs what a pair needs of each particle (position,

@@ -245,8 +245,8 @@ static int kick_and_check(struct sim *s, double half)
 
 /* A free-slip side is a symmetry plane, so a particle that has crossed one by more than tol
  * (dx/2: no ghost holds it back there) is the mirror image of one coming in: it is reflected,
- * position and velocity.  Only past tol, where the run used to stop, so a run that stays inside
- * is unchanged; open sides still stop it (kick_drift). */
+ * position and velocity.  Only past tol: a particle within tol of the side is held back by the
+ * ghosts and left as it is.  Open sides stop the run instead (kick_drift). */
 static inline void reflect_at_mirror_sides(const struct sim *s, double *x, double *y, double *vx, double *vy,
                                            double tol)
 {
@@ -478,12 +478,12 @@ static void soil_substep_kick(struct sim *s, double half)
  * Whatever fbar, the soil gets dt/2 (a_0 + a_1) of its coupling share and the substeps' integral
  * of af.  fbar sets what the impulses carry: with fbar = 0 (the plain impulse split) the substeps
  * swing a soil at rest under balanced forces by dt/2 |af| every step, and the D-P return turns
- * the swing into creep (a column under upward seepage settled 0.3 dx in 1 s); with fbar = af at
- * the step's start the impulses carry af's grid-scale elastic ringing, sampled at dt, which
- * resonates once dt nears half its period (+-8 % in the effective stress of a column at rest, E
- * = 10 MPa).  So fbar is af averaged over the last ~1 / SUBSTEP_FILTER steps: the balance of a
- * soil at rest, without its fast part.  The water's and the coupling's forces are evaluated once
- * per step, at the water's limits. */
+ * the swing into creep (a column under upward seepage settles); with fbar = af at the step's
+ * start the impulses carry af's grid-scale elastic ringing, sampled at dt, which resonates once
+ * dt nears half its period (the effective stress of a column at rest oscillates).  So fbar is af
+ * averaged over the last ~1 / SUBSTEP_FILTER steps: the balance of a soil at rest, without its
+ * fast part.  The water's and the coupling's forces are evaluated once per step, at the water's
+ * limits. */
 static int one_step_substeps(struct sim *s, double dt)
 {
     const int k = s->par.soil_substeps;

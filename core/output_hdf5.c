@@ -2,7 +2,8 @@
  * output_hdf5.c -- one HDF5 file per run, written as PATH.part and renamed to PATH on close.
  *
  * Layout:
- *   /                      attributes: source, config (resolved YAML), every sph_params entry
+ *   /                      attributes: source, config (resolved YAML), every sph_params member
+ *                          under its own name (write_params; n_bodies only with bodies)
  *   /frames/000000 ...     one group per output frame, attributes time [s] and step;
  *                          datasets x y vx vy rho p type id over the real particles, and in
  *                          soil scenes sxx syy szz sxy [Pa] and gamma_max [1], in seepage
@@ -21,6 +22,7 @@
  * PATH.part it left, drops the frames written after its checkpoint and appends.
  */
 #include <hdf5.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -149,55 +151,41 @@ static int label(hid_t ds, const struct out_field *f)
     return write_str_attr(ds, "units", f->units) | write_str_attr(ds, "long_name", f->long_name);
 }
 
+/* Every member of struct sph_params (scoursph.h), in declaration order, as a root attribute of
+ * the same name: a scalar, or a 1-D array of n values for an array member.  A member added to
+ * the struct needs its row here (tests/core/test_output_params.py compares the two).  All are
+ * written whatever the scene, so a file records every parameter its result depends on, except
+ * n_bodies, written only with bodies (absent means 0: readers take its presence for bodies). */
+struct param_attr { const char *name; size_t off; int is_int; hsize_t n; int omit_zero; };
+#define PARAM_D(f, n) { #f, offsetof(struct sph_params, f), 0, n, 0 }
+#define PARAM_I(f, n) { #f, offsetof(struct sph_params, f), 1, n, 0 }
+static const struct param_attr param_attrs[] = {
+    PARAM_I(dim, 1), PARAM_D(dx, 1), PARAM_D(h, 1), PARAM_D(rho0, 1), PARAM_D(c0, 1), PARAM_D(gamma, 1),
+    PARAM_D(p_background, 1), PARAM_D(nu, 1), PARAM_D(av_alpha, 1), PARAM_D(av_beta, 1), PARAM_D(xsph_eps, 1),
+    PARAM_D(gravity, 3), PARAM_I(density_mode, 1), PARAM_D(cfl, 1), PARAM_D(dt_fixed, 1),
+    PARAM_D(domain_lo, 3), PARAM_D(domain_hi, 3), PARAM_I(side_lo, 3), PARAM_I(side_hi, 3),
+    PARAM_D(wall_beta_max, 1), PARAM_D(repulsive_d, 1), PARAM_D(repulsive_r0, 1), PARAM_I(repulsive_n1, 1),
+    PARAM_I(repulsive_n2, 1), PARAM_D(max_density_error, 1), PARAM_D(max_energy_gain, 1),
+    PARAM_I(reorder_every, 1),
+    PARAM_I(soil, 1), PARAM_D(soil_E, 1), PARAM_D(soil_nu, 1), PARAM_D(soil_phi, 1), PARAM_D(soil_c, 1),
+    PARAM_D(soil_psi, 1), PARAM_D(soil_rho, 1), PARAM_D(soil_av_alpha, 1), PARAM_D(soil_av_beta, 1),
+    PARAM_D(soil_av_length, 1), PARAM_D(soil_as_eps, 1), PARAM_D(soil_as_n, 1), PARAM_I(soil_drive, 1),
+    PARAM_D(soil_shear_rate, 1),
+    { "n_bodies", offsetof(struct sph_params, n_bodies), 1, 1, 1 }, PARAM_I(n_emitters, 1), PARAM_I(n_outflows, 1),
+    PARAM_I(seepage, 1), PARAM_D(seepage_porosity, 1), PARAM_D(seepage_k, 1),
+    PARAM_D(seepage_k_startup_factor, 1), PARAM_D(seepage_k_startup_end, 1), PARAM_D(water_body_force, 3),
+    PARAM_I(soil_substeps, 1),
+};
+#define N_PARAM_ATTRS (sizeof param_attrs / sizeof param_attrs[0])
+
 static int write_params(hid_t file, const struct sph_params *p)
 {
     int rc = 0;
-    hid_t D = H5T_NATIVE_DOUBLE, I = H5T_NATIVE_INT;
-    rc |= write_num_attr(file, "dim", I, &p->dim, 1);
-    rc |= write_num_attr(file, "dx", D, &p->dx, 1);
-    rc |= write_num_attr(file, "h", D, &p->h, 1);
-    rc |= write_num_attr(file, "rho0", D, &p->rho0, 1);
-    rc |= write_num_attr(file, "c0", D, &p->c0, 1);
-    rc |= write_num_attr(file, "gamma", D, &p->gamma, 1);
-    rc |= write_num_attr(file, "p_background", D, &p->p_background, 1);
-    rc |= write_num_attr(file, "nu", D, &p->nu, 1);
-    rc |= write_num_attr(file, "av_alpha", D, &p->av_alpha, 1);
-    rc |= write_num_attr(file, "av_beta", D, &p->av_beta, 1);
-    rc |= write_num_attr(file, "xsph_eps", D, &p->xsph_eps, 1);
-    rc |= write_num_attr(file, "gravity", D, p->gravity, 3);
-    rc |= write_num_attr(file, "density_mode", I, &p->density_mode, 1);
-    rc |= write_num_attr(file, "cfl", D, &p->cfl, 1);
-    rc |= write_num_attr(file, "dt_fixed", D, &p->dt_fixed, 1);
-    rc |= write_num_attr(file, "domain_lo", D, p->domain_lo, 3);
-    rc |= write_num_attr(file, "domain_hi", D, p->domain_hi, 3);
-    rc |= write_num_attr(file, "side_lo", I, p->side_lo, 3);
-    rc |= write_num_attr(file, "side_hi", I, p->side_hi, 3);
-    rc |= write_num_attr(file, "max_density_error", D, &p->max_density_error, 1);
-    rc |= write_num_attr(file, "wall_beta_max", D, &p->wall_beta_max, 1);
-    rc |= write_num_attr(file, "soil", I, &p->soil, 1);
-    if (p->n_bodies > 0) rc |= write_num_attr(file, "n_bodies", I, &p->n_bodies, 1);
-    if (p->soil) {
-        rc |= write_num_attr(file, "soil_E", D, &p->soil_E, 1);
-        rc |= write_num_attr(file, "soil_nu", D, &p->soil_nu, 1);
-        rc |= write_num_attr(file, "soil_phi", D, &p->soil_phi, 1);
-        rc |= write_num_attr(file, "soil_c", D, &p->soil_c, 1);
-        rc |= write_num_attr(file, "soil_psi", D, &p->soil_psi, 1);
-        rc |= write_num_attr(file, "soil_rho", D, &p->soil_rho, 1);
-        rc |= write_num_attr(file, "soil_av_alpha", D, &p->soil_av_alpha, 1);
-        rc |= write_num_attr(file, "soil_av_beta", D, &p->soil_av_beta, 1);
-        rc |= write_num_attr(file, "soil_av_length", D, &p->soil_av_length, 1);
-        rc |= write_num_attr(file, "soil_as_eps", D, &p->soil_as_eps, 1);
-        rc |= write_num_attr(file, "soil_as_n", D, &p->soil_as_n, 1);
-        rc |= write_num_attr(file, "soil_drive", I, &p->soil_drive, 1);
-        rc |= write_num_attr(file, "soil_shear_rate", D, &p->soil_shear_rate, 1);
-    }
-    rc |= write_num_attr(file, "seepage", I, &p->seepage, 1);
-    if (p->seepage) {
-        rc |= write_num_attr(file, "seepage_porosity", D, &p->seepage_porosity, 1);
-        rc |= write_num_attr(file, "seepage_k", D, &p->seepage_k, 1);
-        rc |= write_num_attr(file, "seepage_k_startup_factor", D, &p->seepage_k_startup_factor, 1);
-        rc |= write_num_attr(file, "seepage_k_startup_end", D, &p->seepage_k_startup_end, 1);
-        rc |= write_num_attr(file, "water_body_force", D, p->water_body_force, 3);
+    for (size_t k = 0; k < N_PARAM_ATTRS && !rc; k++) {
+        const struct param_attr *a = &param_attrs[k];
+        const char *v = (const char *)p + a->off;
+        if (a->omit_zero && *(const int *)(const void *)v == 0) continue;
+        rc = write_num_attr(file, a->name, a->is_int ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE, v, a->n);
     }
     return rc;
 }
@@ -456,8 +444,6 @@ static void set_paths(struct sph_output *o, const char *path)
 static int remember_frame(struct sph_output *o, double t, long n);
 static int write_xdmf(const struct sph_output *o, int closed);
 
-/* Keep the frames of steps <= step (remembered for the XDMF), delete the later ones, cut the
- * diagnostics to the same rows.  Frames are named 000000, 000001, ... in order. */
 /* Reopen the body and probe series of an output being continued (sph_output_resume). */
 static int reopen_series(struct sim *s, struct sph_output *o)
 {
@@ -499,6 +485,9 @@ static int cut_rows(hid_t ds, hsize_t rows)
     return H5Dset_extent(ds, dim) < 0 ? -1 : 0;
 }
 
+/* Keep the frames of steps <= step (remembered for the XDMF), delete the later ones, cut the
+ * diagnostics and the body, probe and gauge series to the same rows.  Frames are named 000000,
+ * 000001, ... in order. */
 static int truncate_frames(struct sph_output *o, long step)
 {
     hid_t g = H5Gopen2(o->file, "frames", H5P_DEFAULT);

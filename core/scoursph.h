@@ -44,7 +44,9 @@ enum sph_density_mode {
     SPH_DENSITY_SUMMATION = 1    /* rho_i = sum_j m_j W_ij (confined flows) */
 };
 
-/* Run parameters.  Fill with sph_params_default() and change what the scene needs. */
+/* Run parameters.  Fill with sph_params_default() and change what the scene needs.  Every
+ * member is recorded as a root attribute of the HDF5 output: a new one needs its row in
+ * param_attrs (output_hdf5.c), which tests/core/test_output_params.py checks. */
 struct sph_params {
     int dim;                  /* spatial dimension; only 2 is implemented */
     double dx;                /* initial particle spacing [m] */
