@@ -9,7 +9,7 @@ the same way in the same sitting, and the ratio soil / water is reported (target
 soil and water timing is repeated (``repeat``, interleaved) and the fastest of each is kept.
 Then, on 2 threads, each spacing runs to ``t_end`` and the normalised runout
 (L_inf - L0)/L0 is compared with the planar law 1.2 a (Lube et al. 2005; see
-../shared/reference/lube_2005_collapse.md and tests/validation/test_granular_collapse.py).
+python/scoursph/data/reference/lube_2005_collapse.md and tests/validation/test_granular_collapse.py).
 L_inf is the end of the deposit (analysis.deposit_front: where it is thinner than 1 mm); the
 foremost particle's runout is reported beside it (it follows the isolated particles beyond
 the deposit, and does not converge with dx).

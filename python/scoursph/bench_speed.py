@@ -5,8 +5,8 @@ permeameter, config/validation/seepage_darcy.yaml) at several sizes on each thre
 
 Each run builds the scene at one spacing, takes WARMUP steps untimed (first-touch, caches),
 then times ``steps`` steps with output off: particle-steps/s = real particles (moving + wall)
-x steps / stepping wall time (Simulation.wall_time), as bench.py and the peers in
-shared/peers/README.md count it.  Cost per particle-step is its inverse.
+x steps / stepping wall time (Simulation.wall_time), as bench.py, PySPH and DualSPHysics
+count it.  Cost per particle-step is its inverse.
 """
 from __future__ import annotations
 
