@@ -3,7 +3,7 @@
  *
  * Layout:
  *   /                      attributes: source, config (resolved YAML), every sph_params member
- *                          under its own name (write_params; n_bodies only with bodies)
+ *                          under its own name (write_params)
  *   /frames/000000 ...     one group per output frame, attributes time [s] and step;
  *                          datasets x y vx vy rho p type id over the real particles, and in
  *                          soil scenes sxx syy szz sxy [Pa] and gamma_max [1], in seepage
@@ -154,11 +154,10 @@ static int label(hid_t ds, const struct out_field *f)
 /* Every member of struct sph_params (scoursph.h), in declaration order, as a root attribute of
  * the same name: a scalar, or a 1-D array of n values for an array member.  A member added to
  * the struct needs its row here (tests/core/test_output_params.py compares the two).  All are
- * written whatever the scene, so a file records every parameter its result depends on, except
- * n_bodies, written only with bodies (absent means 0: readers take its presence for bodies). */
-struct param_attr { const char *name; size_t off; int is_int; hsize_t n; int omit_zero; };
-#define PARAM_D(f, n) { #f, offsetof(struct sph_params, f), 0, n, 0 }
-#define PARAM_I(f, n) { #f, offsetof(struct sph_params, f), 1, n, 0 }
+ * written whatever the scene, so a file records every parameter its result depends on. */
+struct param_attr { const char *name; size_t off; int is_int; hsize_t n; };
+#define PARAM_D(f, n) { #f, offsetof(struct sph_params, f), 0, n }
+#define PARAM_I(f, n) { #f, offsetof(struct sph_params, f), 1, n }
 static const struct param_attr param_attrs[] = {
     PARAM_I(dim, 1), PARAM_D(dx, 1), PARAM_D(h, 1), PARAM_D(rho0, 1), PARAM_D(c0, 1), PARAM_D(gamma, 1),
     PARAM_D(p_background, 1), PARAM_D(nu, 1), PARAM_D(av_alpha, 1), PARAM_D(av_beta, 1), PARAM_D(xsph_eps, 1),
@@ -171,7 +170,7 @@ static const struct param_attr param_attrs[] = {
     PARAM_D(soil_psi, 1), PARAM_D(soil_rho, 1), PARAM_D(soil_av_alpha, 1), PARAM_D(soil_av_beta, 1),
     PARAM_D(soil_av_length, 1), PARAM_D(soil_as_eps, 1), PARAM_D(soil_as_n, 1), PARAM_I(soil_drive, 1),
     PARAM_D(soil_shear_rate, 1),
-    { "n_bodies", offsetof(struct sph_params, n_bodies), 1, 1, 1 }, PARAM_I(n_emitters, 1), PARAM_I(n_outflows, 1),
+    PARAM_I(n_bodies, 1), PARAM_I(n_emitters, 1), PARAM_I(n_outflows, 1),
     PARAM_I(seepage, 1), PARAM_D(seepage_porosity, 1), PARAM_D(seepage_k, 1),
     PARAM_D(seepage_k_startup_factor, 1), PARAM_D(seepage_k_startup_end, 1), PARAM_D(water_body_force, 3),
     PARAM_I(soil_substeps, 1),
@@ -184,7 +183,6 @@ static int write_params(hid_t file, const struct sph_params *p)
     for (size_t k = 0; k < N_PARAM_ATTRS && !rc; k++) {
         const struct param_attr *a = &param_attrs[k];
         const char *v = (const char *)p + a->off;
-        if (a->omit_zero && *(const int *)(const void *)v == 0) continue;
         rc = write_num_attr(file, a->name, a->is_int ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE, v, a->n);
     }
     return rc;

@@ -149,7 +149,7 @@ def test_water_output_has_no_bodies(tmp_path):
     path = sim.run(out=tmp_path)
     assert scoursph.open_run(path).bodies() is None
     with h5py.File(path) as f:
-        assert "bodies" not in f and "n_bodies" not in f.attrs
+        assert "bodies" not in f and f.attrs["n_bodies"] == 0
 
 
 def test_c_core_refuses_bad_body_use():

@@ -4,8 +4,7 @@ struct sph_params (core/scoursph.h), so a run's file holds every parameter its r
 The member list is read from the header text, independently of write_params, and checked
 against the struct the cffi binding was compiled with; a member added to the struct without an
 attribute fails here.  Attribute names are the member names (ATTR_NAME maps the ones that differ:
-none so far), an array member is one 1-D attribute of its length.  n_bodies alone is written
-only with bodies (readers take its presence for bodies), so it may be absent where it is 0."""
+none so far), an array member is one 1-D attribute of its length."""
 import re
 
 import h5py
@@ -19,7 +18,6 @@ from scenes import REPO, footing_scene, seepage_box, tank_scene
 
 HEADER = REPO / "core" / "scoursph.h"
 ATTR_NAME: dict[str, str] = {}          # member -> attribute, only where they differ
-ABSENT_WHEN_ZERO = {"n_bodies"}
 MEMBER = re.compile(r"^\s*(int|double|long)\s+(.+?)\s*;\s*$")
 DECLARATOR = re.compile(r"^([A-Za-z_]\w*)\s*(?:\[\s*(\d+)\s*\])?$")
 
@@ -93,8 +91,7 @@ def test_every_member_is_an_attribute(scene_run):
     for member, ctype, length in MEMBERS:
         key = ATTR_NAME.get(member, member)
         if key not in attrs:
-            if not (member in ABSENT_WHEN_ZERO and sim.params.get(member, 0) == 0):
-                missing.append(key)
+            missing.append(key)
             continue
         v = np.asarray(attrs[key])
         kind_ok = v.dtype.kind in "iu" if ctype in ("int", "long") else v.dtype.kind == "f"
@@ -126,9 +123,6 @@ def test_attributes_hold_the_run_parameters(scene_run):
     name, sim, attrs = scene_run
     for member, value in expected_params(sim).items():
         key = ATTR_NAME.get(member, member)
-        if member in ABSENT_WHEN_ZERO and value == 0:
-            assert key not in attrs
-            continue
         got = np.asarray(attrs[key]).ravel()
         want = np.asarray(value, dtype=got.dtype).ravel()
         assert np.array_equal(got, want), (name, member, got, want)
