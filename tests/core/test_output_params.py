@@ -137,7 +137,7 @@ def test_values_round_trip(scene_run):
     elif name == "water":
         # soil, coupling and stepping members are written in a water scene too (their defaults)
         assert attrs["soil"] == 0 and attrs["seepage"] == 0 and attrs["soil_substeps"] in (0, 1)
-        assert "soil_E" in attrs and "water_body_force" in attrs and "n_bodies" not in attrs
+        assert "soil_E" in attrs and "water_body_force" in attrs and attrs["n_bodies"] == 0
         assert attrs["n_emitters"] == 0 and attrs["n_outflows"] == 0
     else:
         assert attrs["n_bodies"] == 1 and attrs["soil"] == 1
