@@ -2,7 +2,7 @@
 # config/schemas/config.schema.yaml) -> per-case scene configs, runs, measurements, one
 # dataset (results/study.nc), a summary (results/summary.csv), figures and a report.
 #   snakemake --cores 2                                   the default study
-#   snakemake --cores 2 --configfile config/smoke.yaml    the smoke study (< 2 min)
+#   snakemake --cores 2 --configfile config/smoke.yaml    the smoke study (CI-sized)
 #   snakemake --cores 2 bench_speed bench_accuracy bench_stability
 #   snakemake --profile workflow/profiles/slurm           on a SLURM cluster
 if "study" not in config:

@@ -1,6 +1,6 @@
 # A dam-break study: a convergence and sensitivity sweep of the dam break (Martin & Moyce 1952),
 # particle spacing x artificial viscosity, each case's surge front against the measurement.
-# About 4 minutes on 2 cores.  Run: snakemake --cores 2 --configfile config/dam_break_study.yaml
+# Run: snakemake --cores 2 --configfile config/dam_break_study.yaml
 # Schema with every key's type, unit and bounds: config/schemas/config.schema.yaml.
 study:
   name: dam_break_convergence

@@ -1,4 +1,4 @@
-# Smoke study: the whole workflow in well under 2 minutes (tests/workflow/test_smoke.py).
+# Smoke study: the whole workflow on a CI-sized dam break (tests/workflow/test_smoke.py).
 # snakemake --cores 2 --configfile config/smoke.yaml
 study:
   name: smoke

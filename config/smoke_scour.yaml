@@ -1,5 +1,5 @@
 # Smoke study of the scour pipeline (tests/workflow/test_smoke.py): cases A and B1 at a spacing
-# of 0.02 m with 0.1 s of seepage and 0.2 s of overtopping, in well under 2 minutes.
+# of 0.02 m with 0.1 s of seepage and 0.2 s of overtopping, a CI-sized run of the scour pipeline.
 # snakemake --cores 2 --configfile config/smoke_scour.yaml
 study:
   name: smoke_scour

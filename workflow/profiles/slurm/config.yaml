@@ -24,7 +24,7 @@ set-threads:
   bench_stability: 2
 set-resources:
   simulate:
-    runtime: 120              # [min], per case (the default study's largest case: ~2 min on 2 cores)
+    runtime: 120              # [min], per case: the time limit asked of the scheduler
     mem_mb: 4000              # [MB]
   measure:
     runtime: 10
