@@ -17,8 +17,8 @@ leaving the caisson at the critical velocity v_c = (g q)^(1/3) = 0.53 m/s, z_f =
 the shoulder) reaches the shoulder level x_j = v_c sqrt(2 z_f / g) = 0.088 m from the caisson,
 2.8 cm beyond the 6 cm shoulder, and a widening that brings the new edge toward that point puts
 the jet on the layer, which it dents.  A widening of 7 cm reaches the jet's landing point plus
-the whirlpool scale R = g^(-1/4) q^(1/2) z_f^(1/4) = 0.042 m of the scour issue; README "Scour
-cases" compares the scour over the range of widenings.
+the whirlpool scale R = g^(-1/4) q^(1/2) z_f^(1/4) = 0.042 m of the scour issue; docs/scour-cases.md
+("Widening sensitivity") compares the scour over the range of widenings.
 ``widen_raise_sheetpile`` adds a rigid impermeable sheet pile ``pile_thickness`` (0.012 m)
 thick below the caisson's landside edge, its landside face flush with that edge, reaching
 ``pile_depth`` (default half the mound height) below the crest.

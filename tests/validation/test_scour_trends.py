@@ -103,7 +103,7 @@ def test_landside_level_is_held_during_the_overtopping(runs):
 # jumps by about one particle and falls back), and (i_y)_max by the jet's pressure swings at CH3
 # during the overtopping, so which orderings of these two hold at this spacing changes with any
 # change of the run.  They are checks of the pipeline at this spacing, not of the trends (those
-# are read from the 5 mm ensembles, README "Scour cases").  At this spacing the 1 cm layer and
+# are read from the 5 mm ensembles, docs/scour-cases.md).  At this spacing the 1 cm layer and
 # the 1.2 cm pile are one particle each.
 SD_EVENT = ("expected: SD_max ordered as the study found; not met at dx = 0.01 m, where SD_max is one or "
             "two particles leaving or refilling the edge column, a single event of about one particle (1 cm), "
@@ -117,7 +117,7 @@ GRADIENT_CM = ("expected: the countermeasures lower (i_y)_max below B1's; not me
                "pile's tip at CH2; test_scour_seepage.py)")
 SD_MACHINE = ("expected: SD_max grows from B1 to B2; at dx = 0.01 m SD_max is a single event that lands a "
               "particle apart between runs and between machines, so the ordering holds on some and not on "
-              "others; not strict (README, 'Run to run')")
+              "others; not strict (docs/scour-cases.md, 'Run to run')")
 
 
 def xfail(reason, strict=True):
