@@ -20,7 +20,7 @@ CORE_HDR  := $(wildcard core/*.h)
 
 SNAKEMAKE := .venv/bin/snakemake
 
-.PHONY: all setup demo test bench check-asan clean distclean study smoke bench-workflow
+.PHONY: all setup demo test bench check-asan check-layers clean distclean study smoke bench-workflow
 
 all: study
 
@@ -46,6 +46,10 @@ smoke: setup
 
 bench-workflow: setup
 	PATH=$(CURDIR)/.venv/bin:$$PATH $(SNAKEMAKE) --cores 2 bench_speed bench_accuracy bench_stability
+
+# The C core's layering: no core file in an include or call cycle (scripts/check_core_layers.py).
+check-layers:
+	python3 scripts/check_core_layers.py
 
 # The C core and its self-test under AddressSanitizer + UndefinedBehaviorSanitizer.
 # UBSan findings are made fatal at run time (halt_on_error), so they fail the check.

@@ -27,8 +27,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include "sim.h"
-#include "fluid_wcsph.h"
-#include "soil_sph.h"
 #include "output_hdf5.h"
 #include "rigid_body.h"
 #include "probes.h"
@@ -671,12 +669,10 @@ static int write_frame_group(struct sim *s, struct sph_output *o)
     return rc;
 }
 
-int sph_output_frame(struct sim *s)
+int output_hdf5_write_frame(struct sim *s)
 {
     struct sph_output *o = s->out;
     if (!o) return sim_error(s, SPH_ESTATE, "sph_output_frame: no output is open");
-    fluid_wcsph_eos(s); /* pressure of the stored (not the predicted) density */
-    if (s->par.soil) soil_sph_pressure(s);
     struct sph_diag d;
     sph_diagnostics(s, &d);
     double row[N_DIAG] = { d.time, (double)d.step, d.dt, d.ekin, d.max_rho_err, d.max_speed, (double)d.n_particles };

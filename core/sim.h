@@ -156,6 +156,14 @@ void sim_move_slot(struct sim *s, long dst, long src);
 /* Permute real particles [0, n) by `order` (new slot k holds old particle order[k]). */
 int sim_permute(struct sim *s, const long *order);
 
+/* The public field called `name` in the field table (f: scratch of SIM_FIELD_MAX entries), or
+ * NULL when there is none. */
+struct sim_field *sim_find_field(struct sim *s, const char *name, struct sim_field *f);
+
+/* Free every array the storage owns: the field table's, ghosts, probe and gauge points, the
+ * search grid and the pair records (the modules free their own state). */
+void sim_free_storage(struct sim *s);
+
 /* After a checkpoint read of a coupled scene: rebuild the pair lists and drag coefficients of
  * the last rate evaluation (the next kick uses them) from the state that evaluation saw
  * (integrator_leapfrog.c). */

@@ -422,7 +422,7 @@ int soil_sph_rates(struct sim *s)
  * support 2h); a pair that enters the support in it is found if its cells are adjacent, and one
  * that is not would have r within d |v| of 2h, where W and grad W vanish.  Ghost records move
  * with their source (a mirror negates the component it reflects) and take its velocity, density
- * and stress as boundary_ghosts_sync does.  Water and wall records are not read or moved (sim.c
+ * and stress as boundary_ghosts_sync does.  Water and wall records are not read or moved (params.c
  * refuses rigid bodies with substeps). */
 int soil_sph_substep_rates(struct sim *s, double d)
 {

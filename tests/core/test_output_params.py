@@ -103,7 +103,7 @@ def test_every_member_is_an_attribute(scene_run):
 
 def expected_params(sim):
     """The parameters the engine ran with: sph_params_default, the scene's values
-    (Simulation.params) over them, and what sph_configure derives from unset members (sim.c)."""
+    (Simulation.params) over them, and what sph_configure derives from unset members (api.c)."""
     p = _core.ffi.new("struct sph_params *")
     _core.lib.sph_params_default(p)
     want = {}
