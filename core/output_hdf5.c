@@ -149,30 +149,20 @@ static int label(hid_t ds, const struct out_field *f)
     return write_str_attr(ds, "units", f->units) | write_str_attr(ds, "long_name", f->long_name);
 }
 
-/* Every member of struct sph_params (scoursph.h), in declaration order, as a root attribute of
- * the same name: a scalar, or a 1-D array of n values for an array member.  A member added to
- * the struct needs its row here (tests/core/test_output_params.py compares the two).  All are
- * written whatever the scene, so a file records every parameter its result depends on. */
+/* Every member of struct sph_params (one row each in params_table.h), in declaration order, as a
+ * root attribute of the same name: a scalar, or a 1-D array of n values for an array member.
+ * All are written whatever the scene, so a file records every parameter its result depends on
+ * (tests/core/test_output_params.py). */
 struct param_attr { const char *name; size_t off; int is_int; hsize_t n; };
-#define PARAM_D(f, n) { #f, offsetof(struct sph_params, f), 0, n }
-#define PARAM_I(f, n) { #f, offsetof(struct sph_params, f), 1, n }
+#define IS_INT_int 1
+#define IS_INT_double 0
+#define SPH_PARAM(type, name, n, def, unit, doc) { #name, offsetof(struct sph_params, name), IS_INT_##type, n },
 static const struct param_attr param_attrs[] = {
-    PARAM_I(dim, 1), PARAM_D(dx, 1), PARAM_D(h, 1), PARAM_D(rho0, 1), PARAM_D(c0, 1), PARAM_D(gamma, 1),
-    PARAM_D(p_background, 1), PARAM_D(nu, 1), PARAM_D(av_alpha, 1), PARAM_D(av_beta, 1), PARAM_D(xsph_eps, 1),
-    PARAM_D(gravity, 3), PARAM_I(density_mode, 1), PARAM_D(cfl, 1), PARAM_D(dt_fixed, 1),
-    PARAM_D(domain_lo, 3), PARAM_D(domain_hi, 3), PARAM_I(side_lo, 3), PARAM_I(side_hi, 3),
-    PARAM_D(wall_beta_max, 1), PARAM_D(repulsive_d, 1), PARAM_D(repulsive_r0, 1), PARAM_I(repulsive_n1, 1),
-    PARAM_I(repulsive_n2, 1), PARAM_D(max_density_error, 1), PARAM_D(max_energy_gain, 1),
-    PARAM_I(reorder_every, 1),
-    PARAM_I(soil, 1), PARAM_D(soil_E, 1), PARAM_D(soil_nu, 1), PARAM_D(soil_phi, 1), PARAM_D(soil_c, 1),
-    PARAM_D(soil_psi, 1), PARAM_D(soil_rho, 1), PARAM_D(soil_av_alpha, 1), PARAM_D(soil_av_beta, 1),
-    PARAM_D(soil_av_length, 1), PARAM_D(soil_as_eps, 1), PARAM_D(soil_as_n, 1), PARAM_I(soil_drive, 1),
-    PARAM_D(soil_shear_rate, 1),
-    PARAM_I(n_bodies, 1), PARAM_I(n_emitters, 1), PARAM_I(n_outflows, 1),
-    PARAM_I(seepage, 1), PARAM_D(seepage_porosity, 1), PARAM_D(seepage_k, 1),
-    PARAM_D(seepage_k_startup_factor, 1), PARAM_D(seepage_k_startup_end, 1), PARAM_D(water_body_force, 3),
-    PARAM_I(soil_substeps, 1),
+#include "params_table.h"
 };
+#undef SPH_PARAM
+#undef IS_INT_int
+#undef IS_INT_double
 #define N_PARAM_ATTRS (sizeof param_attrs / sizeof param_attrs[0])
 
 static int write_params(hid_t file, const struct sph_params *p)

@@ -1,6 +1,7 @@
 /*
- * params.c -- the engine parameters (struct sph_params, scoursph.h): their defaults and the
- * checks sph_configure makes before it takes them, each error naming the parameter and value.
+ * params.c -- the engine parameters (struct sph_params, scoursph.h; one row each in
+ * params_table.h): their defaults and the checks sph_configure makes before it takes them,
+ * each error naming the parameter and value.
  */
 #include <math.h>
 #include <string.h>
@@ -10,23 +11,29 @@
 void sph_params_default(struct sph_params *p)
 {
     memset(p, 0, sizeof *p);
-    p->dim = 2;
-    p->dx = 0.01;
-    p->h = 0.012;
-    p->rho0 = 1000.0;
-    p->c0 = 20.0;
-    p->gamma = 7.0;
-    p->av_alpha = 0.1;
-    p->xsph_eps = 0.0;
-    p->density_mode = SPH_DENSITY_CONTINUITY;
-    p->cfl = 1.0;
-    p->domain_hi[0] = p->domain_hi[1] = p->domain_hi[2] = 1.0;
-    p->wall_beta_max = 1.5;
-    p->repulsive_n1 = 12;
-    p->repulsive_n2 = 6;
-    p->max_density_error = 0.1;
-    p->max_energy_gain = 0.0;
-    p->reorder_every = 10;
+#define SPH_PARAM(type, name, n, def, unit, doc) \
+    for (int k = 0; k < n; k++) ((type *)&p->name)[k] = (type)(def);
+#include "params_table.h"
+#undef SPH_PARAM
+}
+
+/* Every double parameter finite (NaN or infinity passes no range check below). */
+static int check_finite(struct sim *s, const struct sph_params *p)
+{
+#define IS_DOUBLE_int 0
+#define IS_DOUBLE_double 1
+#define SPH_PARAM(type, name, n, def, unit, doc)                                                        \
+    for (int k = 0; IS_DOUBLE_##type && k < n; k++) {                                                  \
+        double v = ((const double *)(const void *)&p->name)[k];                                        \
+        if (!isfinite(v))                                                                              \
+            return n > 1 ? sim_error(s, SPH_EINVAL, "sph_configure: %s[%d] = %g must be finite", #name, k, v) \
+                         : sim_error(s, SPH_EINVAL, "sph_configure: %s = %g must be finite", #name, v);       \
+    }
+#include "params_table.h"
+#undef SPH_PARAM
+#undef IS_DOUBLE_int
+#undef IS_DOUBLE_double
+    return 0;
 }
 
 static int check_params(struct sim *s, const struct sph_params *p)
@@ -145,7 +152,8 @@ static int check_substep_params(struct sim *s, const struct sph_params *p)
 
 int params_check(struct sim *s, const struct sph_params *p)
 {
-    int rc = check_params(s, p);
+    int rc = check_finite(s, p);
+    if (!rc) rc = check_params(s, p);
     if (!rc) rc = check_soil_params(s, p);
     if (!rc) rc = check_seepage_params(s, p);
     if (!rc) rc = check_substep_params(s, p);

@@ -1,9 +1,10 @@
 /*
  * scoursph.h -- the public C API of the scoursph SPH engine.
  *
- * This header is also the cffi `cdef` of the Python binding: python/scoursph/_build.py
- * reads it and drops the preprocessor lines, so keep everything between the include
- * guards plain C declarations (no macros, no inline code).  `struct sim` is opaque.
+ * This header is also the cffi `cdef` of the Python binding: python/scoursph/_build.py runs
+ * it through the C preprocessor (which expands struct sph_params from params_table.h), so
+ * what the preprocessor leaves must be plain C declarations (no inline code).  `struct sim`
+ * is opaque.
  *
  * Conventions: SI units throughout; every function that can fail returns 0 or a negative
  * SPH_E* code and leaves a message naming the function and the offending value in
@@ -44,81 +45,16 @@ enum sph_density_mode {
     SPH_DENSITY_SUMMATION = 1    /* rho_i = sum_j m_j W_ij (confined flows) */
 };
 
-/* Run parameters.  Fill with sph_params_default() and change what the scene needs.  Every
- * member is recorded as a root attribute of the HDF5 output: a new one needs its row in
- * param_attrs (output_hdf5.c), which tests/core/test_output_params.py checks. */
+/* Run parameters.  Fill with sph_params_default() and change what the scene needs.  The
+ * members, their defaults, units and meaning are the rows of params_table.h; every member is
+ * recorded as a root attribute of the HDF5 output. */
+#define SPH_PARAM_DIM_1
+#define SPH_PARAM_DIM_3 [3]
+#define SPH_PARAM(type, name, n, def, unit, doc) type name SPH_PARAM_DIM_##n;
 struct sph_params {
-    int dim;                  /* spatial dimension; only 2 is implemented */
-    double dx;                /* initial particle spacing [m] */
-    double h;                 /* smoothing length [m]; kernel support is 2h */
-    double rho0;              /* reference density [kg m-3] */
-    double c0;                /* numerical sound speed [m s-1] */
-    double gamma;             /* Tait exponent [1], 7 for water */
-    double p_background;      /* background pressure added to Tait [Pa] */
-    double nu;                /* laminar kinematic viscosity [m2 s-1]; 0 disables the term */
-    double av_alpha;          /* Monaghan artificial viscosity alpha [1]; 0 and beta 0 disable */
-    double av_beta;           /* Monaghan artificial viscosity beta [1] */
-    double xsph_eps;          /* XSPH epsilon [1]; 0 disables the XSPH loop */
-    double gravity[3];        /* body acceleration [m s-2] */
-    int density_mode;         /* enum sph_density_mode */
-    double cfl;               /* multiplier on the CFL coefficients 0.25, 0.25, 0.125 [1] */
-    double dt_fixed;          /* fixed time step [s]; 0 selects the adaptive CFL step */
-    double domain_lo[3];      /* domain box [m]: fluid outside it has left the domain */
-    double domain_hi[3];
-    int side_lo[3];           /* enum sph_side for the low side of each axis */
-    int side_hi[3];
-    double wall_beta_max;     /* cap of beta = 1 + d_B/d_A of no-slip dummy walls [1], 1.5 in Morris 1997 */
-    double repulsive_d;       /* Monaghan (1994) strength D [m2 s-2] */
-    double repulsive_r0;      /* its cut-off distance r0 [m] */
-    int repulsive_n1;         /* exponents (12, 6) or (4, 2) */
-    int repulsive_n2;
-    double max_density_error; /* stop when max |rho/rho0 - 1| exceeds this [1] */
-    double max_energy_gain;   /* stop when E_k + E_p exceeds its start by this fraction of the
-                               * start's E_k + E_p above domain_lo [1]; 0: off.  Only for closed
-                               * scenes (no emitters, outflows, bodies, moving walls, body force,
-                               * driven soil): their mechanical energy can only fall */
-    int reorder_every;        /* physically reorder particles by cell every N steps */
-    /* Soil (SPH_SOIL particles, soil_sph.c).  soil = 0: none of the soil arrays is allocated and
-     * no soil loop runs.  A scene with both soil and water needs seepage = 1 (below). */
-    int soil;                 /* 1: the scene has soil particles (allocates the stress arrays) */
-    double soil_E;            /* Young's modulus [Pa] > 0 */
-    double soil_nu;           /* Poisson's ratio [1] in (0, 0.5) */
-    double soil_phi;          /* friction angle [deg] in [0, 90) */
-    double soil_c;            /* cohesion [Pa] >= 0 */
-    double soil_psi;          /* dilatancy angle [deg] in [0, phi] */
-    double soil_rho;          /* reference soil density [kg m-3] > 0 */
-    double soil_av_alpha;     /* Monaghan artificial viscosity of the soil, alpha [1] */
-    double soil_av_beta;      /* and beta [1]; sound speed: the P-wave speed c_p */
-    double soil_av_length;    /* its length scale [m]: 0 = the smoothing length h (Monaghan's form);
-                               * > 0 a fixed length, a viscosity alpha c_p l that does not shrink with h */
-    double soil_as_eps;       /* artificial stress epsilon [1] (Gray et al. 2001); 0 disables it */
-    double soil_as_n;         /* its exponent n [1], 2.55 in Gray et al. 2001 */
-    int soil_drive;           /* kinematic driver: 1 sets every soil velocity to (shear_rate y, 0) */
-    double soil_shear_rate;   /* shear rate gamma_dot of the driver [s-1] */
-    /* Rigid bodies (rigid_body.c): n_bodies = 0 allocates no body array and runs no body loop. */
-    int n_bodies;             /* rigid bodies moved at a prescribed velocity, 0..64; need soil */
-    /* Water inflow and outflow (emitter.c): 0 allocates nothing and runs no loop. */
-    int n_emitters;           /* particle emitters, 0..16 (water scenes) */
-    int n_outflows;           /* outflow boxes removing fluid particles, 0..16 */
-    /* Water-soil coupling (coupling_seepage.c): seepage drag and pore-water pressure between
-     * overlapping water and soil particles.  seepage = 0: no coupling array, no coupling loop.
-     * With seepage, soil particles carry the solid's partial (dry) density rho_sat - n rho_w
-     * (soil_rho) and water particles the pore water; see coupling_seepage.c. */
-    int seepage;              /* 1: the scene has water and soil that interact (needs soil = 1) */
-    double seepage_porosity;  /* porosity n of the soil [1] in (0, 1) */
-    double seepage_k;         /* hydraulic conductivity (permeability) k [m s-1] > 0 */
-    /* A faster seepage start-up: k x seepage_k_startup_factor while t < seepage_k_startup_end.
-     * The steady head field of a uniform k does not depend on k; the pore pressure's diffusion
-     * time goes as 1/k.  Factor 0 or 1, or end 0: k throughout. */
-    double seepage_k_startup_factor; /* >= 1, or 0 [1] */
-    double seepage_k_startup_end;    /* [s] >= 0 */
-    double water_body_force[3]; /* extra acceleration of the water only [m s-2] (seepage drive) */
-    /* Multi-rate stepping of coupled scenes (integrator_leapfrog.c): 0 or 1 steps everything at
-     * one step; k > 1 steps the water and the coupling at the outer step dt and the soil's own
-     * forces and stress at k substeps dt / k inside it (r-RESPA), so the soil's P-wave limit
-     * binds the substep only.  Needs seepage = 1. */
-    int soil_substeps;        /* substeps k of the soil per step, 0..16 */
+#include "params_table.h"
 };
+#undef SPH_PARAM
 
 /* Diagnostics of the current state. */
 struct sph_diag {

@@ -1,7 +1,8 @@
 """cffi builder (out-of-line API mode) for the scoursph C core.
 
-The `cdef` is the public header ``core/scoursph.h`` with its preprocessor lines dropped, so
-the compiler checks every declaration against the C sources it is compiled with.
+The `cdef` is the public header ``core/scoursph.h`` run through the C preprocessor (it expands
+struct sph_params from ``core/params_table.h``), so the compiler checks every declaration
+against the C sources it is compiled with.
 """
 import os
 import shlex
@@ -15,8 +16,10 @@ CORE = ROOT / "core"
 
 
 def _public_cdef() -> str:
-    lines = (CORE / "scoursph.h").read_text().splitlines()
-    return "\n".join(ln for ln in lines if not ln.lstrip().startswith("#"))
+    cc = shlex.split(os.environ.get("CC", "cc"))
+    out = subprocess.run([*cc, "-E", "-P", f"-I{CORE}", str(CORE / "scoursph.h")], capture_output=True,
+                         text=True, check=True)
+    return out.stdout
 
 
 def _hdf5_flags():

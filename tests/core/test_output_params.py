@@ -1,10 +1,11 @@
 """The root attributes of an HDF5 output (core/output_hdf5.c, write_params) record every member of
-struct sph_params (core/scoursph.h), so a run's file holds every parameter its result depends on.
+struct sph_params, so a run's file holds every parameter its result depends on.
 
-The member list is read from the header text, independently of write_params, and checked
-against the struct the cffi binding was compiled with; a member added to the struct without an
-attribute fails here.  Attribute names are the member names (ATTR_NAME maps the ones that differ:
-none so far), an array member is one 1-D attribute of its length."""
+The members are the rows of core/params_table.h (read here as text, independently of the C
+build), and the struct the cffi binding was compiled with must have exactly these members;
+a member without an attribute, or an attribute with another value than the run used, fails
+here.  Attribute names are the member names (ATTR_NAME maps the ones that differ: none so
+far), an array member is one 1-D attribute of its length."""
 import re
 
 import h5py
@@ -16,36 +17,25 @@ from scoursph import _core
 
 from scenes import REPO, footing_scene, seepage_box, tank_scene
 
-HEADER = REPO / "core" / "scoursph.h"
+TABLE = REPO / "core" / "params_table.h"
 ATTR_NAME: dict[str, str] = {}          # member -> attribute, only where they differ
-MEMBER = re.compile(r"^\s*(int|double|long)\s+(.+?)\s*;\s*$")
-DECLARATOR = re.compile(r"^([A-Za-z_]\w*)\s*(?:\[\s*(\d+)\s*\])?$")
+ROW = re.compile(r"^SPH_PARAM\(\s*(int|double)\s*,\s*(\w+)\s*,\s*(\d+)\s*,", re.M)
 
 
 def header_members():
-    """(name, C type, length or None) of every member of struct sph_params, in order."""
-    text = HEADER.read_text()
-    body = re.search(r"struct\s+sph_params\s*\{(.*?)\n\};", text, re.S).group(1)
-    body = re.sub(r"/\*.*?\*/", " ", body, flags=re.S)
-    out = []
-    for stmt in body.split(";"):
-        if not stmt.strip():
-            continue
-        m = MEMBER.match(stmt.strip() + ";")
-        assert m, f"struct sph_params: cannot parse member {stmt.strip()!r} (extend this test)"
-        for decl in m.group(2).split(","):
-            d = DECLARATOR.match(decl.strip())
-            assert d, f"struct sph_params: cannot parse declarator {decl.strip()!r}"
-            out.append((d.group(1), m.group(1), int(d.group(2)) if d.group(2) else None))
-    return out
+    """(name, C type, length or None) of every row of params_table.h, in order."""
+    text = re.sub(r"/\*.*?\*/", " ", TABLE.read_text(), flags=re.S)
+    rows = [(name, ctype, None if n == "1" else int(n)) for ctype, name, n in ROW.findall(text)]
+    assert len(rows) == text.count("SPH_PARAM("), "params_table.h: a row this test cannot read"
+    return rows
 
 
 MEMBERS = header_members()
 
 
 def test_header_parse_matches_the_compiled_struct():
-    """The regex reads what the compiler sees: the binding's struct has the same members, types
-    and array lengths."""
+    """The table is what the compiler sees: the binding's struct has the same members, types
+    and array lengths, in the same order."""
     fields = _core.ffi.typeof("struct sph_params").fields
     compiled = []
     for name, f in fields:
