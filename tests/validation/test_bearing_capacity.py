@@ -55,7 +55,7 @@ def test_cohesive_bearing_capacity_matches_prandtl(c):
 
 @pytest.mark.slow
 @pytest.mark.parametrize("c", [10e3, 30e3, 100e3], ids=["c10kPa", "c30kPa", "c100kPa"])
-def test_cohesive_bearing_capacity_converges_to_prandtl(c):
+def test_cohesive_bearing_capacity_converges_to_prandtl(c, record_property):
     """The soil issue asks q_u closer to Prandtl at dx = 0.005 m than at 0.01 m (show convergence).
 
     What converges to Prandtl's q_u is the capacity of the footing *at the surface*, which is what
@@ -70,11 +70,20 @@ def test_cohesive_bearing_capacity_converges_to_prandtl(c):
     to 1 at 0.005 m than at 0.01 m, for each c; and within 3 % at 0.005 m, not closer, since the
     footing's 0.02 m/s and the soil AV add a rate-dependent part the rate-independent solution
     lacks.  The 0.01 m runs are shared with the test above.
+
+    The observed order p = log(e_0.01 / e_0.005) / log 2 of the surface error is reported
+    (printed and recorded), not held to a value: Prandtl's solution gives no order for this
+    scheme, and the fine error is bounded below by the rate-dependent part just named.
     """
     coarse, fine = cohesive(c), cohesive(c, 0.005)
+    e_c, e_f = coarse["surface_error"], fine["surface_error"]
+    p = math.log(e_c / e_f) / math.log(0.01 / 0.005) if e_c > 0 and e_f > 0 else float("nan")
+    record_property("observed_order", p)
+    print(f"bearing capacity c = {c / 1e3:.0f} kPa: surface error {e_c:.4f} (dx 0.01 m) -> {e_f:.4f} (0.005 m), "
+          f"observed order {p:.2f}")
     assert fine["half"] and not coarse["half"]
-    assert fine["surface_error"] < coarse["surface_error"], (coarse["surface"], fine["surface"])
-    assert fine["surface_error"] < 0.03, fine["surface"]
+    assert e_f < e_c, f"observed order {p:.2f}: {coarse['surface']} -> {fine['surface']}"
+    assert e_f < 0.03, f"{fine['surface']} (observed order {p:.2f})"
 
 
 def n_q(phi):

@@ -50,14 +50,16 @@ def test_couette_profile(spacing):
     assert err.max() < 0.03, err
 
 
-def test_couette_converges():
+def test_couette_converges(record_property):
     """The transient error falls about first order from L/10 to L/20 (held to order > 0.8).
     Finer than that the error stalls (start-up lag and compressibility at c0 = 10 V0),
     so the order is taken over the first two times, where the wall error dominates."""
     coarse = rms_errors("couette.yaml", 1e-4, couette_exact, 2.5e-5, TIMES[:2])
     fine = rms_errors("couette.yaml", 5e-5, couette_exact, 2.5e-5, TIMES[:2])
-    order = np.log2(coarse.mean() / fine.mean())
-    assert order > 0.8, (coarse, fine)
+    order = np.log(coarse.mean() / fine.mean()) / np.log(1e-4 / 5e-5)
+    record_property("observed_order", float(order))
+    print(f"Couette L/10 -> L/20: mean RMS error {coarse.mean():.4f} -> {fine.mean():.4f}, observed order {order:.2f}")
+    assert order > 0.8, f"observed order {order:.2f}: {coarse} -> {fine}"
 
 
 @pytest.mark.parametrize("spacing", [5e-5, 2.5e-5])

@@ -253,7 +253,7 @@ def test_exit_gradient_against_the_laplace_reference(stiff, reference):
 
 
 @pytest.mark.slow
-def test_exit_gradient_at_half_the_spacing(stiff_fine, stiff, reference):
+def test_exit_gradient_at_half_the_spacing(stiff_fine, stiff, reference, record_property):
     """The stiff run at dx = 0.005 m: the same three gradients within 20 % of the reference, and
     each one's ratio to the reference within 5 % of that at dx = 0.01 m.  The test does not ask
     the differences from the reference to shrink with dx, so no order is claimed.  Their cause is
@@ -261,16 +261,26 @@ def test_exit_gradient_at_half_the_spacing(stiff_fine, stiff, reference):
     disagree more in the prism than deeper next to the pile or in the permeameter, so it is
     local to the pile and the soil surface; the water's compressibility biases the head
     p / gamma_w + y at the prism's base by a fraction of a millimetre, far too little to
-    explain it."""
+    explain it.  The observed order of each measure's relative difference from the reference,
+    p = log(e_0.01 / e_0.005) / log 2, is reported (printed and recorded), not held to a value."""
     coarse = _exit_gradients(stiff, reference)
     fine = _exit_gradients(stiff_fine, reference)
     print("sheet pile, dx = 0.005 m: dh = {:.4f} m; prism gradient SPH {:.3f} (head), {:.3f} (flux), upstream {:.3f};"
           " reference {:.3f}".format(*fine[:5]))
-    for k in (1, 2):
-        assert fine[k] == pytest.approx(fine[4], rel=0.20)
-        assert fine[k] / fine[4] == pytest.approx(coarse[k] / coarse[4], rel=0.05)
-    assert fine[3] == pytest.approx(fine[5], rel=0.20)
-    assert fine[3] / fine[5] == pytest.approx(coarse[3] / coarse[5], rel=0.05)
+    order = {}
+    for name, k, r in (("head", 1, 4), ("flux", 2, 4), ("upstream", 3, 5)):
+        e_c, e_f = abs(coarse[k] / coarse[r] - 1.0), abs(fine[k] / fine[r] - 1.0)
+        order[name] = math.log(e_c / e_f) / math.log(DX / (DX / 2)) if e_c > 0 and e_f > 0 else float("nan")
+        print(f"sheet pile {name}: relative difference from the reference {e_c:.4f} (dx 0.01 m) -> {e_f:.4f} "
+              f"(0.005 m), observed order {order[name]:.2f}")
+    record_property("observed_order", order)
+    for k, name in ((1, "head"), (2, "flux")):
+        msg = f"{name}: observed order {order[name]:.2f}"
+        assert fine[k] == pytest.approx(fine[4], rel=0.20), msg
+        assert fine[k] / fine[4] == pytest.approx(coarse[k] / coarse[4], rel=0.05), msg
+    msg = f"upstream: observed order {order['upstream']:.2f}"
+    assert fine[3] == pytest.approx(fine[5], rel=0.20), msg
+    assert fine[3] / fine[5] == pytest.approx(coarse[3] / coarse[5], rel=0.05), msg
 
 
 def test_heave_downstream_of_the_pile(issue, stiff, control):
