@@ -35,3 +35,25 @@ def power_law(name: str, quantity: str, a: float, extrapolate: bool = False) -> 
         raise ValueError(f"{name}: no {quantity} law holds at a = {a} (ranges: "
                          f"{[(v['a_min'], v['a_max']) for v in laws]})")
     return law["prefactor"] * a ** law["exponent"]
+
+
+_ERRORS: dict[str, dict[float, float]] = {}
+
+
+def report_order(case: str, spacing: float, error: float, record_property=None) -> float | None:
+    """Collect the error of validation case ``case`` at ``spacing`` (its parametrized runs, in
+    any order); once two spacings are in, report the observed order of the finest two,
+    p = ln(e_coarse / e_fine) / ln(dx_coarse / dx_fine): printed (``pytest -s``) and recorded
+    as the test's property ``observed_order``.  Returns p, or None with one spacing so far."""
+    import math
+
+    errs = _ERRORS.setdefault(case, {})
+    errs[float(spacing)] = float(error)
+    if len(errs) < 2:
+        return None
+    (dc, ec), (df, ef) = sorted(errs.items(), reverse=True)[-2:]
+    p = math.log(ec / ef) / math.log(dc / df) if ec > 0 and ef > 0 else math.nan
+    print(f"{case}: error {ec:.4g} at dx = {dc:g}, {ef:.4g} at dx = {df:g}: observed order {p:.2f}")
+    if record_property is not None:
+        record_property("observed_order", p)
+    return p

@@ -18,11 +18,11 @@ import pytest
 
 import scoursph
 
-from .reference import CONFIG, cubic_shepard, load_csv
+from .reference import CONFIG, cubic_shepard, load_csv, report_order
 
 
 @pytest.mark.parametrize("spacing", [0.025, pytest.param(0.02, marks=pytest.mark.slow)])
-def test_cavity_centrelines(spacing):
+def test_cavity_centrelines(spacing, record_property):
     gu, gv = load_csv("ghia_1982_re100_u.csv"), load_csv("ghia_1982_re100_v.csv")
     iu = (gu["y"] > 0) & (gu["y"] < 1)
     iv = (gv["x"] > 0) & (gv["x"] < 1)
@@ -39,5 +39,6 @@ def test_cavity_centrelines(spacing):
         v_sum += cubic_shepard(x, y, sim.vy[f], gv["x"][iv], np.full(iv.sum(), 0.5), h)
     du = np.abs(u_sum / len(times) - gu["u"][iu])
     dv = np.abs(v_sum / len(times) - gv["v"][iv])
+    report_order("cavity", spacing, max(du.max(), dv.max()), record_property)
     assert du.max() < 0.05, du.round(3)
     assert dv.max() < 0.05, dv.round(3)

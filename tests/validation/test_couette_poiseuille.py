@@ -14,7 +14,7 @@ import pytest
 
 import scoursph
 
-from .reference import CONFIG
+from .reference import CONFIG, report_order
 
 L, NU = 1e-3, 1e-6
 TIMES = (0.0225, 0.045, 0.1125, 0.225, 0.6)
@@ -45,8 +45,9 @@ def rms_errors(config, spacing, exact, scale, times=TIMES):
 
 
 @pytest.mark.parametrize("spacing", [5e-5, 2.5e-5])
-def test_couette_profile(spacing):
+def test_couette_profile(spacing, record_property):
     err = rms_errors("couette.yaml", spacing, couette_exact, 2.5e-5)
+    report_order("couette_profile", spacing, err.max(), record_property)
     assert err.max() < 0.03, err
 
 
@@ -63,7 +64,8 @@ def test_couette_converges(record_property):
 
 
 @pytest.mark.parametrize("spacing", [5e-5, 2.5e-5])
-def test_poiseuille_profile(spacing):
+def test_poiseuille_profile(spacing, record_property):
     times = TIMES[:-1] + (1.0,)
     err = rms_errors("poiseuille.yaml", spacing, poiseuille_exact, 1.25e-5, times)
+    report_order("poiseuille_profile", spacing, err.max(), record_property)
     assert err.max() < 0.03, err

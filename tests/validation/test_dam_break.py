@@ -22,7 +22,7 @@ import scoursph
 
 from scoursph.analysis import front_error
 
-from .reference import CONFIG, load_csv
+from .reference import CONFIG, load_csv, report_order
 
 A, G = 0.6, 9.81
 
@@ -40,13 +40,14 @@ T_BAR = 0.05  # uncertainty of the digitised T
 
 
 @pytest.mark.parametrize("spacing", [0.02, 0.01])
-def test_front_against_martin_moyce(spacing):
+def test_front_against_martin_moyce(spacing, record_property):
     ref = load_csv("martin_moyce_1952_front.csv")
     keep = ref["T"] <= 2.5
     T_ref, Z_ref = ref["T"][keep], ref["Z"][keep]
     Ts = np.round(np.arange(T_ref[0] - T_BAR, 2.5 + T_BAR + 1e-9, 0.01), 4)
     zs = front_history(spacing, Ts)
     err = front_error(Ts, zs, T_ref, Z_ref, t_min=0.0, t_max=2.5, t_bar=T_BAR)
+    report_order("dam_break_front", spacing, err, record_property)
     assert err < 0.10, err
     # peak front speed: least-squares slope of Z(T) over windows of dT = 0.5
     win = [(Ts >= a) & (Ts <= a + 0.5) for a in np.arange(0.5, 2.01, 0.125)]

@@ -22,7 +22,7 @@ import pytest
 
 import scoursph
 
-from .reference import CONFIG
+from .reference import CONFIG, report_order
 
 H, G, RHO0, WIDTH = 0.3, 9.81, 1000.0, 0.4
 
@@ -51,10 +51,11 @@ def settle(spacing, walls):
 
 @pytest.mark.parametrize("walls", ["no_slip", "free_slip_sides"])
 @pytest.mark.parametrize("spacing", [0.02, 0.01])
-def test_hydrostatic_pressure(spacing, walls):
+def test_hydrostatic_pressure(spacing, walls, record_property):
     sim, x, y, p = settle(spacing, walls)
     deep = (H - y) > 0.1 * H
     err = np.abs(p - RHO0 * G * (H - y))[deep] / (RHO0 * G * H)
+    report_order(f"hydrostatic_{walls}", spacing, err.max(), record_property)
     assert err.max() < 0.03, err.max()
 
 

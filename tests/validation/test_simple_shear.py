@@ -33,7 +33,7 @@ from scoursph import _core
 
 from scenes import shear_scene
 
-from .reference import CONFIG
+from .reference import CONFIG, report_order
 
 E, NU = 15e6, 0.35
 G = E / (2 * (1 + NU))
@@ -44,7 +44,7 @@ def central(sim):
 
 
 @pytest.mark.parametrize("spacing", [0.01, 0.0075])
-def test_elastic_simple_shear_gives_shear_modulus(spacing):
+def test_elastic_simple_shear_gives_shear_modulus(spacing, record_property):
     rate, t = 0.01, 0.01
     sim = scoursph.Simulation(CONFIG / "validation" / "simple_shear.yaml",
                               overrides=[f"particles.spacing={spacing}"])
@@ -53,6 +53,7 @@ def test_elastic_simple_shear_gives_shear_modulus(spacing):
     c = central(sim)
     gamma = rate * sim.time                       # imposed engineering shear strain
     g_measured = sim.sxy[c].mean() / gamma
+    report_order("simple_shear_G", spacing, abs(g_measured / G - 1), record_property)
     assert g_measured == pytest.approx(G, rel=0.02)
     # uniform in the centre, and the normal stresses stay second order in gamma
     assert np.ptp(sim.sxy[c]) < 1e-3 * abs(sim.sxy[c].mean())
