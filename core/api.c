@@ -18,6 +18,7 @@
 #include "coupling_seepage.h"
 #include "fluid_wcsph.h"
 #include "soil_sph.h"
+#include "pair_views.h"
 #include "probes.h"
 #include "gauges.h"
 
@@ -35,6 +36,7 @@ void sph_destroy(struct sim *s)
     if (!s) return;
     if (s->out) output_hdf5_abort(s);
     coupling_seepage_free(s);
+    pair_views_free(s);
     rigid_body_free(s);
     emitter_free(s);
     sim_free_storage(s);

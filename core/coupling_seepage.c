@@ -59,7 +59,11 @@
  * gives the predicted full-step velocity (tau2 = dt) for the rate evaluation.
  *
  * Walls: the skeleton sees no-slip dummy walls with its own dry density (wall mass x rho_s/rho_w);
- * SPH_SCREEN particles are dummy walls for the soil that water does not see.
+ * SPH_SCREEN particles are dummy walls for the soil that water does not see (the records as the
+ * soil sees them: pair_views_walls_for_soil; coupling_seepage_soil turns screens back).
+ *
+ * The pair search runs over the views of the pair records by kind (pair_views.c), which
+ * coupling_seepage_pairs rebuilds after each pack.
  *
  * Units: densities [kg m-3], k [m s-1], gamma_w [N m-3], C [kg m-1 s-1] (2D), rates [s-1].
  */
@@ -71,6 +75,7 @@
 #endif
 #include "sim.h"
 #include "kernel_cubic.h"
+#include "pair_views.h"
 #include "coupling_seepage.h"
 
 #define SEEP_N_MIN 0.05   /* floor of the porosity seen by the water [1] */
@@ -97,12 +102,9 @@ struct coupling_seepage {
     struct seep_buf { struct seep_pair *p; long n, cap; } *buf; /* one pair buffer per thread */
     struct seep_buf tbuf;     /* pairs of the real soil records (transpose_to_soil) */
     int nbuf;
-    long view_cap;            /* slots of the views' arrays (at least nall + 1) */
-    struct seep_view view[SEEP_NVIEW]; /* records of one kind in record order (build_views) */
     double kfac;              /* gamma_w / k of this evaluation [kg m-3 s-1] (coupling_seepage_pairs) */
     double kfac_base;         /* gamma_w / k with the configured k */
     double vs_frac;           /* solid volume per soil mass (1 - n) / rho_s0 [m3 kg-1] */
-    double soil_wall_mass;    /* wall mass seen by the soil per wall mass, rho_s0 / rho0 [1] */
 };
 
 int coupling_seepage_init(struct sim *s)
@@ -115,7 +117,6 @@ int coupling_seepage_init(struct sim *s)
     c->kfac_base = gamma_w / p->seepage_k;                            /* f / q */
     c->kfac = c->kfac_base;
     c->vs_frac = (1.0 - p->seepage_porosity) / p->soil_rho;
-    c->soil_wall_mass = p->soil_rho / p->rho0;
     s->seep = c;
     return 0;
 }
@@ -138,13 +139,6 @@ void coupling_seepage_free(struct sim *s)
     for (int t = 0; t < c->nbuf; t++) free(c->buf[t].p);
     free(c->tbuf.p);
     free(c->buf);
-    for (int v = 0; v < SEEP_NVIEW; v++) {
-        free(c->view[v].pre);
-        free(c->view[v].rec);
-        free(c->view[v].v);
-        free(c->view[v].nf);
-        free(c->view[v].sf);
-    }
     free(c);
     s->seep = NULL;
     s->porosity = NULL;
@@ -174,17 +168,6 @@ static int reserve(struct sim *s, struct coupling_seepage *c, long nall)
                grow((void **)&c->tid, cap, sizeof(int));
         if (!bad) c->rec_cap = cap;
     }
-    if (!bad && nall + 1 > c->view_cap) {
-        long cap = nall + nall / 4 + 64;
-        for (int v = 0; v < SEEP_NVIEW; v++) {
-            struct seep_view *w = &c->view[v];
-            bad |= grow((void **)&w->pre, cap, sizeof(long)) | grow((void **)&w->rec, cap, sizeof(struct seep_vrec));
-            if (v == SEEP_VIEW_SOIL || v == SEEP_VIEW_WALL) bad |= grow((void **)&w->v, cap, sizeof(double));
-            if (v == SEEP_VIEW_SOIL)
-                bad |= grow((void **)&w->nf, cap, sizeof(double)) | grow((void **)&w->sf, cap, sizeof(int));
-        }
-        if (!bad) c->view_cap = cap;
-    }
 #ifdef _OPENMP
     int nt = omp_get_max_threads();
 #else
@@ -203,24 +186,11 @@ static int reserve(struct sim *s, struct coupling_seepage *c, long nall)
     return bad ? sim_error(s, SPH_ENOMEM, "coupling_seepage_pairs: out of memory for %ld slots", s->cap) : 0;
 }
 
-/* Slot of the real particle behind slot j, and its flip bits (ghosts: mirror / periodic). */
-static inline long source_of(const struct sim *s, long j, int *flip)
-{
-    if (j < s->n) { *flip = 0; return j; }
-    *flip = s->ghost_flip[j - s->n];
-    return s->ghost_src[j - s->n];
-}
-
-/* source_of packed for a pair record: src << 3 | ghost << 2 | flip (SEEP_SRC, SEEP_FLIP, SEEP_GHOST). */
+/* pair_views_source_code of slot j (PAIR_SRC, PAIR_FLIP, PAIR_GHOST). */
 static inline int source_code(const struct sim *s, long j)
 {
-    int fl;
-    long src = source_of(s, j, &fl);
-    return (int)(src << 3) | (j >= s->n ? 4 : 0) | fl;
+    return pair_views_source_code(s->n, s->ghost_src, s->ghost_flip, j);
 }
-#define SEEP_SRC(sf) ((long)((sf) >> 3))
-#define SEEP_FLIP(sf) ((sf) & 3)
-#define SEEP_GHOST(sf) ((sf) & 4)
 
 /* Porosity seen by water: n_a = 1 - (1 - nbar_a) chi_a, with nbar_a the Shepard mean of the
  * skeleton's porosity n_i = 1 - (1 - n0) rho_i / rho_s0 (exactly n0 in undisturbed soil, whatever
@@ -263,11 +233,11 @@ struct seep_hits {
  * overlapping lattices) appended to b in cell order with W; a real record also gets n, S and the
  * drag weight omega = chi / S.  Only the soil records are tested, then (where the record has soil
  * neighbours: B_a is not needed otherwise) the no-slip wall records: those of a neighbour row
- * [r0, re) are one run of the soil view and of the wall view (build_views), in the same order, so
+ * [r0, re) are one run of the soil view and of the wall view (pair_views.c), in the same order, so
  * the hits, the pairs and each of the sums (S_a, n, B_a accumulate apart) are those of a scan of
  * the whole row.  Candidates are selected without branches, then only the hits are weighed.  The
  * soil records' lists are these lists transposed (transpose_to_soil). */
-static inline int row_hits(const struct seep_vrec *cand, long cb, long ce, double x, double y, double supp2,
+static inline int row_hits(const struct pair_vrec *cand, long cb, long ce, double x, double y, double supp2,
                            struct seep_hits *h)
 {
     int nh = 0;
@@ -296,7 +266,7 @@ static int fill_record(struct sim *s, const struct kernel_cubic *kc, long k, str
     struct coupling_seepage *c = s->seep;
     const struct pair_data *a = &s->pd[k];
     const double supp2 = s->support * s->support;
-    const struct seep_view *vs = &c->view[SEEP_VIEW_SOIL], *vw = &c->view[SEEP_VIEW_WALL];
+    const struct pair_view *vs = pair_views_get(s, PAIR_VIEW_SOIL), *vw = pair_views_get(s, PAIR_VIEW_WALL);
     double nsum = 0.0, cov = 0.0, wall = 0.0;
     long m0 = b->n;
     long rb[3], re[3];
@@ -311,7 +281,7 @@ static int fill_record(struct sim *s, const struct kernel_cubic *kc, long k, str
             seep_hit_weights(kc, nh, &hs);
             for (int h = 0; h < nh; h++) {
                 const long kq = cb + hs.off[h];
-                const struct seep_vrec *q = &vs->rec[kq];
+                const struct pair_vrec *q = &vs->rec[kq];
                 const double w = hs.w[h];
                 b->p[b->n++] = (struct seep_pair){ q->k, vs->sf[kq], w, vs->v[kq] }; /* c: V_i until _water */
                 double vol_w = vs->v[kq] * w;             /* V_i W_ai */
@@ -354,7 +324,7 @@ static int fill_record(struct sim *s, const struct kernel_cubic *kc, long k, str
 static int transpose_to_soil(struct sim *s, struct coupling_seepage *c)
 {
     const struct pair_data *pd = s->pd;
-    const struct seep_view *vw = &c->view[SEEP_VIEW_WATER], *vs = &c->view[SEEP_VIEW_SOIL];
+    const struct pair_view *vw = pair_views_get(s, PAIR_VIEW_WATER), *vs = pair_views_get(s, PAIR_VIEW_SOIL);
     const long nw = vw->pre[s->n + s->n_ghost], ns = vs->pre[s->n + s->n_ghost];
     struct seep_buf *tb = &c->tbuf;
     for (long v = 0; v < nw; v++) { /* the water records in record order */
@@ -362,11 +332,11 @@ static int transpose_to_soil(struct sim *s, struct coupling_seepage *c)
         int np;
         const struct seep_pair *pp = pairs_of(c, k, &np);
         for (int p = 0; p < np; p++)
-            if (!SEEP_GHOST(pp[p].sf)) c->cnt[pp[p].k]++; /* real soil */
+            if (!PAIR_GHOST(pp[p].sf)) c->cnt[pp[p].k]++; /* real soil */
     }
     long m = 0;
     for (long v = 0; v < ns; v++) { /* the real soil records in record order */
-        if (SEEP_GHOST(vs->sf[v])) continue;
+        if (PAIR_GHOST(vs->sf[v])) continue;
         const long k = vs->rec[v].k;
         c->off[k] = m;
         c->tid[k] = -1;
@@ -384,54 +354,10 @@ static int transpose_to_soil(struct sim *s, struct coupling_seepage *c)
         const int sf = source_code(s, pd[k].idx);
         for (int p = 0; p < np; p++) {
             const long kk = pp[p].k;
-            if (!SEEP_GHOST(pp[p].sf)) tb->p[c->off[kk] + c->cnt[kk]++] = (struct seep_pair){ (int)k, sf, pp[p].w, 0.0 };
+            if (!PAIR_GHOST(pp[p].sf)) tb->p[c->off[kk] + c->cnt[kk]++] = (struct seep_pair){ (int)k, sf, pp[p].w, 0.0 };
         }
     }
     return 0;
-}
-
-/* The views: the records of one kind (SEEP_VIEW_*) in record order, with pre[k] the number of
- * them before record k, so the ones of a row of records [r0, re) are rec[pre[r0] .. pre[re]) in
- * the order of a scan of the row.  The pair search of the coupling tests the soil and the no-slip
- * walls only, the wall pressure the water, the fluid and soil rate loops their own kinds (screens
- * are walls for the soil, nothing for the water).  The soil view carries V = m / rho, the soil
- * porosity 1 - vs_frac rho and the source code of the slot, the wall view V_w = m_w / rho0: the
- * same operations as each pair did. */
-static void build_views(struct sim *s, struct coupling_seepage *c, long nall)
-{
-    const struct pair_data *pd = s->pd;
-    long m[SEEP_NVIEW] = { 0 };
-    struct seep_view *vw = &c->view[SEEP_VIEW_WATER], *vs = &c->view[SEEP_VIEW_SOIL];
-    struct seep_view *vwl = &c->view[SEEP_VIEW_WALL];
-    struct seep_view *vf = &c->view[SEEP_VIEW_FLUID_LOOP], *vsl = &c->view[SEEP_VIEW_SOIL_LOOP];
-    const double rho0 = s->par.rho0;
-    for (long k = 0; k < nall; k++) {
-        const struct pair_data *d = &pd[k];
-        const int t = d->type;
-        for (int v = 0; v < SEEP_NVIEW; v++) c->view[v].pre[k] = m[v];
-        const struct seep_vrec e = { d->x, d->y, (int)k, t };
-        if (t == SPH_FLUID) vw->rec[m[SEEP_VIEW_WATER]++] = e;
-        if (t == SPH_SOIL) {
-            long j = m[SEEP_VIEW_SOIL]++;
-            vs->rec[j] = e;
-            vs->v[j] = d->m / d->rho;
-            vs->nf[j] = 1.0 - c->vs_frac * d->rho;
-            vs->sf[j] = source_code(s, d->idx);
-        }
-        if (t == SPH_WALL) {
-            long j = m[SEEP_VIEW_WALL]++;
-            vwl->rec[j] = e;
-            vwl->v[j] = s->mass[d->idx] / rho0;
-        }
-        if (t == SPH_FLUID || t == SPH_WALL || t == SPH_WALL_REPULSIVE) vf->rec[m[SEEP_VIEW_FLUID_LOOP]++] = e;
-        if (t == SPH_SOIL || t == SPH_WALL || t == SPH_SCREEN) vsl->rec[m[SEEP_VIEW_SOIL_LOOP]++] = e;
-    }
-    for (int v = 0; v < SEEP_NVIEW; v++) c->view[v].pre[nall] = m[v];
-}
-
-const struct seep_view *coupling_seepage_view(const struct sim *s, int which)
-{
-    return s->seep && s->seep->view_cap > 0 ? &s->seep->view[which] : NULL;
 }
 
 /* Ghost slots take n and S of their source: a ghost far out in the mirror / periodic band has
@@ -457,7 +383,7 @@ int coupling_seepage_pairs(struct sim *s)
     if (rc) return rc;
     struct kernel_cubic kc;
     kernel_cubic_init(&kc, s->par.h, s->par.dim);
-    build_views(s, c, nall);
+    if ((rc = pair_views_build(s, c->vs_frac))) return rc;
 #pragma omp parallel reduction(| : bad)
     {
 #ifdef _OPENMP
@@ -526,18 +452,6 @@ void coupling_seepage_water(struct sim *s)
     }
 }
 
-void coupling_seepage_walls_for_soil(struct sim *s)
-{
-    const double f = s->seep->soil_wall_mass;
-    const long nall = s->n + s->n_ghost;
-#pragma omp parallel for schedule(static)
-    for (long k = 0; k < nall; k++) {
-        struct pair_data *d = &s->pd[k];
-        if (d->type == SPH_SCREEN) d->type = SPH_WALL; /* a screen is a wall for the soil */
-        if (d->type == SPH_WALL) d->m = s->mass[d->idx] * f; /* soil sees V_w rho_s0 */
-    }
-}
-
 /* Pore-pressure share (force: 1) and drag rate of soil record k. */
 static inline __attribute__((always_inline)) void soil_one(struct sim *s, struct coupling_seepage *c, long k,
                                                            const int force)
@@ -551,8 +465,8 @@ static inline __attribute__((always_inline)) void soil_one(struct sim *s, struct
         const struct pair_data *q = &pd[pp[p].k];
         const double w = pp[p].w;
         long j = q->idx;
-        const int fl = SEEP_FLIP(pp[p].sf);
-        const long src = SEEP_SRC(pp[p].sf);
+        const int fl = PAIR_FLIP(pp[p].sf);
+        const long src = PAIR_SRC(pp[p].sf);
         if (force) {
             double sh = w / c->cov[j];              /* share V_i W_ia / S_a, V_i applied below */
             fx += sh * ((fl & 1) ? -c->fx[src] : c->fx[src]);
@@ -633,13 +547,13 @@ static inline __attribute__((always_inline)) void kick_one(const struct sim *s, 
         const int m = np - p0 < SEEP_KICK_CHUNK ? np - p0 : SEEP_KICK_CHUNK;
         for (int q = 0; q < m; q++) {
             cc[q] = pp[p0 + q].c;
-            lam[q] = ri + rate[SEEP_SRC(pp[p0 + q].sf)]; /* lambda_ia = r_a + r_i */
+            lam[q] = ri + rate[PAIR_SRC(pp[p0 + q].sf)]; /* lambda_ia = r_a + r_i */
         }
         kick_factors(m, tau, cc, lam, f0);
         if (nt == 2) kick_factors(m, tau2, cc, lam, f1);
         for (int q = 0; q < m; q++) {
-            const int fl = SEEP_FLIP(pp[p0 + q].sf);
-            const long src = SEEP_SRC(pp[p0 + q].sf);
+            const int fl = PAIR_FLIP(pp[p0 + q].sf);
+            const long src = PAIR_SRC(pp[p0 + q].sf);
             const double sx = (fl & 1) ? -1.0 : 1.0, sy = (fl & 2) ? -1.0 : 1.0;
             d0 += f0[q] * (xi0 - sx * px0[src]);
             d1 += f0[q] * (yi0 - sy * py0[src]);
@@ -679,18 +593,6 @@ void coupling_seepage_kick(struct sim *s, const double *vx, const double *vy, co
         if (tau2 > 0.0) kick_one(s, c, k, tau, tau2, out, 2);
         else kick_one(s, c, k, tau, 0.0, out, 1);
         for (int m = 0; m < 4; m++) c->dv[m][d->idx] = out[m];
-    }
-}
-
-void coupling_seepage_view_moved(struct sim *s)
-{
-    struct seep_view *w = &s->seep->view[SEEP_VIEW_SOIL_LOOP];
-    const long nv = w->pre[s->n + s->n_ghost];
-#pragma omp parallel for schedule(static)
-    for (long v = 0; v < nv; v++) {
-        const struct pair_data *d = &s->pd[w->rec[v].k];
-        w->rec[v].x = d->x;
-        w->rec[v].y = d->y;
     }
 }
 

@@ -43,7 +43,7 @@
 #include "kernel_cubic.h"
 #include "eos_tait.h"
 #include "fluid_wcsph.h"
-#include "coupling_seepage.h"
+#include "pair_views.h"
 
 /* Pressure of the stored density, p/rho^2 (for output and the pair records). */
 void fluid_wcsph_eos(struct sim *s)
@@ -100,7 +100,7 @@ int fluid_wcsph_pack(struct sim *s)
 
 /* Pressure of the wall record kw from the fluid around it (REF5 Eq. 27, 28). */
 static inline __attribute__((always_inline)) void wall_pressure_one(struct sim *s, const struct kernel_cubic *k,
-                                                                    long kw, const struct seep_view *vw)
+                                                                    long kw, const struct pair_view *vw)
 {
     const struct pair_data *pd = s->pd;
     const double xi = pd[kw].x, yi = pd[kw].y, supp2 = s->support * s->support;
@@ -142,8 +142,8 @@ void fluid_wcsph_wall_pressure(struct sim *s)
     kernel_cubic_init(&k, s->par.h, s->par.dim);
     const long nall = s->n + s->n_ghost;
     /* two passes so no record is read while another thread writes it; coupled scenes visit the
-     * water records only (coupling_seepage_view), compiled apart so the others keep their loop */
-    const struct seep_view *vw = coupling_seepage_view(s, SEEP_VIEW_WATER);
+     * water records only (pair_views_get), compiled apart so the others keep their loop */
+    const struct pair_view *vw = pair_views_get(s, PAIR_VIEW_WATER);
     if (vw) {
 #pragma omp parallel for schedule(static, 64)
         for (long kw = 0; kw < nall; kw++)
@@ -195,8 +195,8 @@ struct rate_ctx {
     double rep_d, rep_r0;
     double beta_max;            /* cap of the no-slip extrapolation factor */
     int rep_n1, rep_n2;
-    const long *vpre;           /* coupled scenes: the records the loop sees (coupling_seepage_view) */
-    const struct seep_vrec *vrec;
+    const long *vpre;           /* coupled scenes: the records the loop sees (pair_views_get) */
+    const struct pair_vrec *vrec;
 };
 
 static inline double ipow(double a, int n)
@@ -259,7 +259,7 @@ static inline int gather_hits(const struct pair_data *pd, long b, long e, double
 
 /* The same over the view records [b, e) (only water and wall records, positions copied in
  * record order; their numbers). */
-static inline int gather_hits_view(const struct seep_vrec *vr, long b, long e, double xi, double yi, double supp2,
+static inline int gather_hits_view(const struct pair_vrec *vr, long b, long e, double xi, double yi, double supp2,
                                    struct fluid_hits *h, int nh)
 {
     for (long kk = b; kk < e; kk++) {
@@ -388,7 +388,7 @@ static inline __attribute__((always_inline)) void rates_one(struct sim *s, const
 {
     const struct pair_data *pd = s->pd, *a = &pd[ki];
     const double xi = a->x, yi = a->y;
-    const struct seep_vrec *vr = (fl & RATE_VIEW) ? c->vrec : NULL; /* NULL at compile time without */
+    const struct pair_vrec *vr = (fl & RATE_VIEW) ? c->vrec : NULL; /* NULL at compile time without */
     struct rate_acc acc = { 0, 0, 0, 0, 0 };
     struct fluid_hits h;
     long rb[3], re[3];
@@ -463,7 +463,7 @@ void fluid_wcsph_rates(struct sim *s)
     c.rep_r0 = p->repulsive_r0;
     c.rep_n1 = p->repulsive_n1;
     c.rep_n2 = p->repulsive_n2;
-    const struct seep_view *view = coupling_seepage_view(s, SEEP_VIEW_FLUID_LOOP);
+    const struct pair_view *view = pair_views_get(s, PAIR_VIEW_FLUID_LOOP);
     c.vpre = view ? view->pre : NULL;
     c.vrec = view ? view->rec : NULL;
     const int fl = (p->density_mode == SPH_DENSITY_CONTINUITY ? RATE_CONT : 0) |

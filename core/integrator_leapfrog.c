@@ -40,6 +40,7 @@
 #include "emitter.h"
 #include "rigid_body.h"
 #include "coupling_seepage.h"
+#include "pair_views.h"
 
 /* Multi-rate stepping: weight of the newest af in the soil's reference force fbar (an
  * exponential mean over ~1 / SUBSTEP_FILTER steps, one_step_substeps). */
@@ -99,7 +100,7 @@ static int evaluate_rates(struct sim *s)
         fluid_wcsph_rates(s);
     }
     if (s->seep) coupling_seepage_water(s);
-    if (s->seep) coupling_seepage_walls_for_soil(s);
+    if (s->seep) pair_views_walls_for_soil(s);
     if (s->par.soil && (rc = soil_sph_rates(s))) return rc;
     if (s->afx) keep_soil_acceleration(s);
     if (s->seep) coupling_seepage_soil(s);
@@ -396,6 +397,7 @@ int sph_prepare(struct sim *s)
         for (long i = 0; i < s->n; i++)
             if (s->type[i] == SPH_SOIL) soil_sph_drive(s, i);
     if (!rc && s->par.seepage && !s->seep) rc = coupling_seepage_init(s);
+    if (!rc && s->par.seepage && !s->views) rc = pair_views_init(s);
     if (!rc) rc = init_grid(s);
     if (!rc) rc = reorder(s);
     if (!rc) rc = evaluate_rates(s);

@@ -20,6 +20,7 @@
 struct sph_output; /* output_hdf5.c */
 struct rigid_body; /* rigid_body.h */
 struct coupling_seepage; /* coupling_seepage.c */
+struct pair_views; /* pair_views.c */
 
 /* What a pair interaction reads of a particle, packed in cell order (one cache line). */
 struct pair_data {
@@ -89,6 +90,7 @@ struct sim {
                                          * from k's particles [m s-2], at 2 (n_bodies i + k - 1) */
     /* water-soil coupling (allocated only with par.seepage and both phases; coupling_seepage.c) */
     struct coupling_seepage *seep;
+    struct pair_views *views; /* the pair records by kind (pair_views.c, par.seepage) */
     double *porosity;        /* porosity n per slot (water: seen by it; soil), or NULL [1] */
     double *rho_rates;       /* density the last rate evaluation saw (par.seepage; the drag pair
                               * state of the next kick is rebuilt from it after a checkpoint) */

@@ -54,7 +54,7 @@
 #include "soil_drucker_prager.h"
 #include "soil_sph.h"
 #include "rigid_body.h"
-#include "coupling_seepage.h"
+#include "pair_views.h"
 
 struct soil_ctx {
     struct kernel_cubic k;
@@ -62,7 +62,7 @@ struct soil_ctx {
     double l_av, alpha_c, beta_av;  /* artificial viscosity: length l (h or fixed), c = c_p */
     double beta_max, gx, gy;
     double as_eps, as_n, inv_wdx; /* artificial stress; 1 / W(dx) */
-    const struct seep_view *view; /* coupled scenes: the records the loop sees (coupling_seepage_view) */
+    const struct pair_view *view; /* coupled scenes: the records the loop sees (pair_views_get) */
 };
 
 /* R of one stress state in the principal frame, rotated back (REF4 Eqs. 4.8-4.12). */
@@ -239,11 +239,11 @@ static void soil_near(const double *restrict px, const double *restrict py, cons
  * hits are then picked without branches, and only they get x_ij.  Coupled scenes read the view
  * instead (only soil, wall and screen records, in the same order; the records' own numbers in
  * h->k).  e - b <= SOIL_HIT_CHUNK - nh. */
-static int soil_select(const struct sim *s, const struct seep_view *vw, const struct pair_data *a, long b,
+static int soil_select(const struct sim *s, const struct pair_view *vw, const struct pair_data *a, long b,
                        long e, double supp2, struct soil_hits *h, int nh)
 {
     if (vw) {
-        const struct seep_vrec *vr = vw->rec;
+        const struct pair_vrec *vr = vw->rec;
         for (long v = b; v < e; v++) {
             double ddx = a->x - vr[v].x, ddy = a->y - vr[v].y, r2 = ddx * ddx + ddy * ddy;
             h->k[nh] = vr[v].k;
@@ -303,7 +303,7 @@ static void soil_rates_one(struct sim *s, const struct soil_ctx *c, long ki, str
     const struct soil_pair_data *si = &s->spd[ki];
     struct soil_acc acc = { 0, 0, 0, 0, 0, 0, 0 };
     if (s->body) rigid_body_contact_clear(s, i); /* contact with rigid bodies, rigid_body.c */
-    const struct seep_view *vw = c->view;
+    const struct pair_view *vw = c->view;
     int nh = 0;
     long rb[3], re[3];
     neighbour_cells_rows_of(&s->grid, ki, rb, re);
@@ -399,7 +399,7 @@ int soil_sph_rates(struct sim *s)
     c.as_eps = p->soil_as_eps;
     c.as_n = p->soil_as_n;
     c.inv_wdx = 1.0 / kernel_cubic_w(&c.k, p->dx * c.k.inv_h);
-    c.view = coupling_seepage_view(s, SEEP_VIEW_SOIL_LOOP);
+    c.view = pair_views_get(s, PAIR_VIEW_SOIL_LOOP);
     int rc = soil_pack(s, c.as_eps > 0.0);
     if (rc) return rc;
     const long nall = s->n + s->n_ghost, n = s->n;
@@ -454,8 +454,8 @@ int soil_sph_substep_rates(struct sim *s, double d)
         s->szz[j] = s->szz[src];
         s->sxy[j] = ((f & 1) ^ (f >> 1)) ? -s->sxy[src] : s->sxy[src];
     }
-    coupling_seepage_view_moved(s);
-    coupling_seepage_walls_for_soil(s); /* screens are walls again (coupling_seepage_soil undid it) */
+    pair_views_moved(s);
+    pair_views_walls_for_soil(s); /* screens are walls again (coupling_seepage_soil undid it) */
     return soil_sph_rates(s);
 }
 
