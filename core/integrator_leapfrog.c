@@ -24,9 +24,15 @@
  * drag's dv out), so the step is not limited by the permeability.  The first kick also gives the
  * drag-corrected predicted velocity v^n + dt a^n + dv(dt) for the rate evaluation.
  *
- * Multi-rate stepping (params.soil_substeps = k > 1, coupled scenes): the water and the
- * coupling step at the water's limits, the soil's own forces and stress at k substeps inside
- * each step (one_step_substeps), so the soil's elastic-wave limit binds dt / k only.
+ * Multi-rate stepping (params.soil_substeps = k > 1, coupled scenes; integrator_substeps.c): the
+ * water and the coupling step at the water's limits, the soil's own forces and stress at k
+ * substeps inside each step, so the soil's elastic-wave limit binds dt / k only.  One step is one
+ * path (one_step) in either mode; integrator_substeps.c enters it with the outer half kick of the
+ * soil (kick_drift), the substeps after the drift, af in the rate evaluation and the end of the
+ * last substep before the second kick.
+ *
+ * After each second kick the state checks of step_checks.c (non-finite state, density error,
+ * signal speed, energy gain) may stop the run.
  */
 #include <math.h>
 #include <stdio.h>
@@ -41,34 +47,8 @@
 #include "rigid_body.h"
 #include "coupling_seepage.h"
 #include "pair_views.h"
-
-/* Multi-rate stepping: weight of the newest af in the soil's reference force fbar (an
- * exponential mean over ~1 / SUBSTEP_FILTER steps, one_step_substeps). */
-#define SUBSTEP_FILTER 0.1
-
-/* Multi-rate stepping: af = the soil's own acceleration (soil_sph_rates), before the coupling
- * adds to it. */
-static void keep_soil_acceleration(struct sim *s)
-{
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < s->n; i++) {
-        const int soil = s->type[i] == SPH_SOIL;
-        s->afx[i] = soil ? s->ax[i] : 0.0;
-        s->afy[i] = soil ? s->ay[i] : 0.0;
-    }
-}
-
-/* Multi-rate stepping at the step's end: the second outer kick's acceleration, the water's a and
- * the soil's a - af + fbar (its coupling share and the step's reference force, kax until now). */
-static void split_kick_acceleration(struct sim *s)
-{
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < s->n; i++) {
-        const int soil = s->type[i] == SPH_SOIL;
-        s->kax[i] = soil ? s->ax[i] - s->afx[i] + s->kax[i] : s->ax[i];
-        s->kay[i] = soil ? s->ay[i] - s->afy[i] + s->kay[i] : s->ay[i];
-    }
-}
+#include "integrator_substeps.h"
+#include "step_checks.h"
 
 /* Evaluate rates at the current (predicted) state: ghosts, cells, density, pressure, forces. */
 static int evaluate_rates(struct sim *s)
@@ -94,22 +74,23 @@ static int evaluate_rates(struct sim *s)
      * own (mirrored) neighbourhood, so every wall record gets its pressure directly */
     /* coupling: porosity and pair lists, then the water's share of its internal force to the
      * skeleton, which sees the walls with its own mass (coupling_seepage.c) */
-    if (s->seep && (rc = coupling_seepage_pairs(s))) return rc;
+    const int coupled = s->par.seepage;
+    if (coupled && (rc = coupling_seepage_pairs(s))) return rc;
     if (s->n_fluid > 0) { /* a dry soil scene runs no fluid loop */
         if (s->has_walls) fluid_wcsph_wall_pressure(s);
         fluid_wcsph_rates(s);
     }
-    if (s->seep) coupling_seepage_water(s);
-    if (s->seep) pair_views_walls_for_soil(s);
+    if (coupled) coupling_seepage_water(s);
+    if (coupled) pair_views_walls_for_soil(s);
     if (s->par.soil && (rc = soil_sph_rates(s))) return rc;
-    if (s->afx) keep_soil_acceleration(s);
-    if (s->seep) coupling_seepage_soil(s);
+    if (sim_multirate(s)) integrator_substeps_own_forces(s);
+    if (coupled) coupling_seepage_soil(s);
     return 0;
 }
 
 int sim_restore_coupling(struct sim *s)
 {
-    if (!s->seep) return 0;
+    if (!s->par.seepage) return 0;
     /* the evaluation saw these positions in this order (a reorder precedes it) and the
      * densities rho_rates; pressure and density of the step's end are put back after */
     const long n = s->n;
@@ -142,7 +123,7 @@ static double stability_limit(const struct sim *s, double amax, double *lim)
     /* a fixed AV length: its viscosity nu = alpha c_p l / 8 (2D), limit 0.125 h^2 / nu */
     if (s->n_soil > 0 && p->soil_av_alpha > 0.0 && p->soil_av_length > 0.0)
         lim[3] = fmin(lim[3], p->h * p->h / (p->soil_av_alpha * s->soil_cp * p->soil_av_length));
-    if (s->afx) lim[3] *= p->soil_substeps; /* multi-rate: the soil's limit binds the substep */
+    if (sim_multirate(s)) lim[3] *= p->soil_substeps; /* multi-rate: the soil's limit binds the substep */
     return p->cfl * fmin(fmin(lim[0], lim[3]), fmin(lim[1], lim[2]));
 }
 
@@ -164,14 +145,16 @@ static int reorder(struct sim *s)
     return sim_permute(s, s->grid.list);
 }
 
-/* Second kick and the state checks: NaN, density runaway; max speed and acceleration. */
+/* Second kick (with the drag; stress kick of the soil; driven soil), and the measures of the
+ * state that step_checks.c checks: density error, speed, acceleration, non-finite state, energy.
+ * half = 0 (sph_prepare): the checks of the initial state only. */
 static int kick_and_check(struct sim *s, double half)
 {
     const long n = s->n;
     const int cont = s->par.density_mode == SPH_DENSITY_CONTINUITY;
     /* multi-rate: the outer kick with kax; the soil's own forces, density and stress were
      * kicked in the substeps, and its vxh holds its velocity after them */
-    const int mr = s->afx != NULL;
+    const int mr = sim_multirate(s);
     const double *kx = mr ? s->kax : s->ax, *ky = mr ? s->kay : s->ay;
     const double inv_rho0 = 1.0 / s->par.rho0;
     const int drive = s->par.soil && s->par.soil_drive;
@@ -179,7 +162,7 @@ static int kick_and_check(struct sim *s, double half)
     long nonfinite = 0;
     const int energy = s->par.max_energy_gain > 0.0;
     const double *g = s->par.gravity, *lo = s->par.domain_lo;
-    if (s->seep && half > 0.0) coupling_seepage_kick(s, s->vxh, s->vyh, kx, ky, half, 0.0);
+    if (s->par.seepage && half > 0.0) coupling_seepage_kick(s, s->vxh, s->vyh, kx, ky, half, 0.0);
     const double *dvx = coupling_seepage_dv(s, 0), *dvy = coupling_seepage_dv(s, 1);
     if (half > 0.0 && s->n_soil > 0 && !mr) soil_sph_kick_stress(s, half, 0); /* before the checks read it */
 #pragma omp parallel for schedule(static, 64) reduction(max : rho_err, v2max, a2max) \
@@ -212,51 +195,8 @@ static int kick_and_check(struct sim *s, double half)
             if (a2 > a2max) a2max = a2;
         }
     }
-    s->max_rho_err = rho_err;
-    s->max_speed = sqrt(v2max);
-    s->max_accel = sqrt(a2max);
-    if (nonfinite)
-        return sim_error(s, SPH_EUNSTABLE, "unstable: %ld fluid or soil particles have NaN/Inf state at t = %g s, step %ld",
-                         nonfinite, s->t, s->step);
-    if (rho_err > s->par.max_density_error)
-        return sim_error(s, SPH_EUNSTABLE,
-                         "unstable: max |rho/rho0 - 1| = %.4g exceeds max_density_error = %.4g at t = %g s, step %ld",
-                         rho_err, s->par.max_density_error, s->t, s->step);
-    /* a particle faster than the fastest signal speed of the scene (water c0, soil c_p) breaks
-     * the weakly compressible and the explicit elastic model alike: a blow-up */
-    const double c_max = fmax((s->n_fluid > 0 || s->par.n_emitters > 0) ? s->par.c0 : 0.0,
-                              s->n_soil > 0 ? s->soil_cp : 0.0);
-    if (c_max > 0.0 && s->max_speed > c_max)
-        return sim_error(s, SPH_EUNSTABLE,
-                         "unstable: max speed %.4g m/s exceeds the signal speed %.4g m/s (c0 or soil c_p) at t = %g s, "
-                         "step %ld", s->max_speed, c_max, s->t, s->step);
-    if (energy) {
-        if (half == 0.0 && s->step == 0) { /* sph_prepare: the reference state */
-            s->energy0 = ek + ep;
-            s->energy_scale = ek + ep_lo;
-        } else if (s->energy_scale > 0.0 && ek + ep - s->energy0 > s->par.max_energy_gain * s->energy_scale)
-            return sim_error(s, SPH_EUNSTABLE,
-                             "unstable: mechanical energy E_k + E_p grew by %.4g of its start (%.4g J/m above the "
-                             "domain floor) in a closed scene, above max_energy_gain = %.4g, at t = %g s, step %ld",
-                             (ek + ep - s->energy0) / s->energy_scale, s->energy_scale, s->par.max_energy_gain,
-                             s->t, s->step);
-    }
-    return 0;
-}
-
-/* A free-slip side is a symmetry plane, so a particle that has crossed one by more than tol
- * (dx/2: no ghost holds it back there) is the mirror image of one coming in: it is reflected,
- * position and velocity.  Only past tol: a particle within tol of the side is held back by the
- * ghosts and left as it is.  Open sides stop the run instead (kick_drift). */
-static inline void reflect_at_mirror_sides(const struct sim *s, double *x, double *y, double *vx, double *vy,
-                                           double tol)
-{
-    const double *lo = s->par.domain_lo, *hi = s->par.domain_hi;
-    double *c[2] = {x, y}, *v[2] = {vx, vy};
-    for (int a = 0; a < 2; a++) {
-        if (s->par.side_lo[a] == SPH_SIDE_FREE_SLIP && *c[a] < lo[a] - tol) { *c[a] = 2.0 * lo[a] - *c[a]; *v[a] = -*v[a]; }
-        if (s->par.side_hi[a] == SPH_SIDE_FREE_SLIP && *c[a] > hi[a] + tol) { *c[a] = 2.0 * hi[a] - *c[a]; *v[a] = -*v[a]; }
-    }
+    const struct step_measure m = { rho_err, v2max, a2max, nonfinite, ek, ep, ep_lo };
+    return step_checks_after_kick(s, &m, half == 0.0 && s->step == 0);
 }
 
 /* First kick, drift (with XSPH), periodic wrap, reflection at free-slip sides, domain check,
@@ -265,16 +205,16 @@ static int kick_drift(struct sim *s, double dt)
 {
     const long n = s->n;
     const double half = 0.5 * dt;
-    const int cont = s->par.density_mode == SPH_DENSITY_CONTINUITY, xsph = s->xsx != NULL;
+    const int cont = s->par.density_mode == SPH_DENSITY_CONTINUITY, xsph = s->par.xsph_eps > 0.0;
     const double *lo = s->par.domain_lo, *hi = s->par.domain_hi;
     const int per_x = s->par.side_lo[0] == SPH_SIDE_PERIODIC, per_y = s->par.side_lo[1] == SPH_SIDE_PERIODIC;
     const double tol = 0.5 * s->par.dx; /* the first wall layer sits dx/2 beyond the domain */
     const int drive = s->par.soil && s->par.soil_drive;
     long first_out = -1;
-    const int mr = s->afx != NULL;
+    const int mr = sim_multirate(s);
     /* drag over dt/2 and dt; multi-rate too with the whole a, so that the relative velocity it
      * predicts includes the soil's own forces of the substeps (the steady state is Darcy's) */
-    if (s->seep) coupling_seepage_kick(s, s->vx, s->vy, s->ax, s->ay, half, dt);
+    if (s->par.seepage) coupling_seepage_kick(s, s->vx, s->vy, s->ax, s->ay, half, dt);
     const double *dhx = coupling_seepage_dv(s, 0), *dhy = coupling_seepage_dv(s, 1);
     const double *dpx = coupling_seepage_dv(s, 2), *dpy = coupling_seepage_dv(s, 3);
 #pragma omp parallel for schedule(static, 64) reduction(max : first_out)
@@ -284,13 +224,7 @@ static int kick_drift(struct sim *s, double dt)
         const int driven = t == SPH_SOIL && drive, xs = xsph && t == SPH_FLUID; /* no XSPH for soil */
         const double cx = dhx ? dhx[i] : 0.0, cy = dhy ? dhy[i] : 0.0;
         if (mr && t == SPH_SOIL) { /* multi-rate: the outer half kick; the soil moves in the substeps */
-            /* the reference force: the last step's (kax - the coupling share), filtered */
-            const double bx = s->kax[i] - (s->ax[i] - s->afx[i]), by = s->kay[i] - (s->ay[i] - s->afy[i]);
-            const double fx = bx + SUBSTEP_FILTER * (s->afx[i] - bx), fy = by + SUBSTEP_FILTER * (s->afy[i] - by);
-            s->vx[i] += half * (s->ax[i] - s->afx[i] + fx) + cx;
-            s->vy[i] += half * (s->ay[i] - s->afy[i] + fy) + cy;
-            s->kax[i] = fx; /* the substeps apply af - fbar */
-            s->kay[i] = fy;
+            integrator_substeps_outer_kick(s, i, half, cx, cy);
             continue;
         }
         double vhx = driven ? s->par.soil_shear_rate * s->y[i] : s->vx[i] + half * s->ax[i] + cx;
@@ -299,7 +233,7 @@ static int kick_drift(struct sim *s, double dt)
         double y = s->y[i] + dt * (vhy + (xs ? s->xsy[i] : 0.0));
         if (per_x) { if (x >= hi[0]) x -= hi[0] - lo[0]; else if (x < lo[0]) x += hi[0] - lo[0]; }
         if (per_y) { if (y >= hi[1]) y -= hi[1] - lo[1]; else if (y < lo[1]) y += hi[1] - lo[1]; }
-        reflect_at_mirror_sides(s, &x, &y, &vhx, &vhy, tol);
+        boundary_reflect_at_mirror_sides(&s->par, &x, &y, &vhx, &vhy, tol);
         s->vxh[i] = vhx;
         s->vyh[i] = vhy;
         s->x[i] = x;
@@ -401,8 +335,7 @@ int sph_prepare(struct sim *s)
     if (!rc) rc = init_grid(s);
     if (!rc) rc = reorder(s);
     if (!rc) rc = evaluate_rates(s);
-    if (!rc && s->afx) memcpy(s->kax, s->ax, (size_t)s->n * sizeof(double)); /* fbar = af at the start */
-    if (!rc && s->afx) memcpy(s->kay, s->ay, (size_t)s->n * sizeof(double));
+    if (!rc && sim_multirate(s)) integrator_substeps_start(s); /* fbar = af at the start */
     if (!rc) rc = kick_and_check(s, 0.0);
     if (rc) return rc;
     double lim[4];
@@ -418,123 +351,27 @@ int sph_prepare(struct sim *s)
     return 0;
 }
 
-/* Multi-rate stepping, one soil substep of length d: half kick with af - fbar (fbar in kax),
- * drift, prediction of v, rho and stress for the rate evaluation (as kick_drift does for one
- * step). */
-static int soil_substep_drift(struct sim *s, double d)
+/* One step dt, in either mode (multi-rate: integrator_substeps.c enters at the marked points):
+ * first kick and drift; the soil substeps; prescribed rigid motion (rigid_body.c; never
+ * with substeps, params.c); emitters and outflows (emitter.c); the clock; a reorder every
+ * reorder_every steps; the rates at the new state; second kick and the state checks;
+ * time-averaged probes (probes.c); the next dt. */
+static int one_step(struct sim *s, double dt)
 {
-    const long n = s->n;
-    const double half = 0.5 * d, *lo = s->par.domain_lo, *hi = s->par.domain_hi, tol = 0.5 * s->par.dx;
-    long first_out = -1;
-#pragma omp parallel for schedule(static, 64) reduction(max : first_out)
-    for (long i = 0; i < n; i++) {
-        if (s->type[i] != SPH_SOIL) continue;
-        const double fx = s->afx[i] - s->kax[i], fy = s->afy[i] - s->kay[i];
-        double vhx = s->vx[i] + half * fx, vhy = s->vy[i] + half * fy;
-        double x = s->x[i] + d * vhx, y = s->y[i] + d * vhy;
-        reflect_at_mirror_sides(s, &x, &y, &vhx, &vhy, tol);
-        s->vxh[i] = vhx;
-        s->vyh[i] = vhy;
-        s->x[i] = x;
-        s->y[i] = y;
-        if (!(x >= lo[0] - tol && x <= hi[0] + tol && y >= lo[1] - tol && y <= hi[1] + tol) && i > first_out)
-            first_out = i;
-        s->vx[i] = vhx + half * fx;
-        s->vy[i] = vhy + half * fy;
-        s->rhoh[i] = s->rho[i] + half * s->drho[i];
-        s->rho[i] = s->rhoh[i] + half * s->drho[i];
-    }
-    soil_sph_kick_stress(s, half, 1);
-    if (first_out >= 0) {
-        long i = first_out;
-        return sim_error(s, SPH_EUNSTABLE,
-                         "unstable: soil particle id %d left the domain at (%g, %g), v = (%g, %g) at t = %g s, step %ld",
-                         s->id[i], s->x[i], s->y[i], s->vx[i], s->vy[i], s->t, s->step + 1);
-    }
-    return 0;
-}
-
-/* Multi-rate stepping: the second half kick of a soil substep with the new af - fbar. */
-static void soil_substep_kick(struct sim *s, double half)
-{
-#pragma omp parallel for schedule(static, 64)
-    for (long i = 0; i < s->n; i++) {
-        if (s->type[i] != SPH_SOIL) continue;
-        s->vx[i] = s->vxh[i] + half * (s->afx[i] - s->kax[i]);
-        s->vy[i] = s->vyh[i] + half * (s->afy[i] - s->kay[i]);
-        s->rho[i] = s->rhoh[i] + half * s->drho[i];
-    }
-    soil_sph_kick_stress(s, half, 0);
-}
-
-/* One step of multi-rate stepping (params.soil_substeps = k > 1), the impulse form of r-RESPA
- * (Tuckerman, Berne & Martyna 1992, J. Chem. Phys. 97:1990) with the soil's force split as
- * a = [a - af + fbar] + [af - fbar], af its own forces (stress, artificial viscosity and stress,
- * walls, gravity) and fbar a reference of them, constant over the step:
- *   outer half kick dt/2 with the first part (water: all its forces; soil: its coupling share
- *   + fbar), the drag solved implicitly over it; the water drifts dt;
- *   k soil substeps d = dt / k: kick-drift-kick with af - fbar and the soil's stress and density,
- *   the rates re-evaluated on the records of the last full evaluation (soil_sph_substep_rates);
- *   the last substep's rates are the full evaluation at the step's end;
- *   outer half kick dt/2 with the new coupling share + fbar, and the drag.
- * Whatever fbar, the soil gets dt/2 (a_0 + a_1) of its coupling share and the substeps' integral
- * of af.  fbar sets what the impulses carry: with fbar = 0 (the plain impulse split) the substeps
- * swing a soil at rest under balanced forces by dt/2 |af| every step, and the D-P return turns
- * the swing into creep (a column under upward seepage settles); with fbar = af at the step's
- * start the impulses carry af's grid-scale elastic ringing, sampled at dt, which resonates once
- * dt nears half its period (the effective stress of a column at rest oscillates).  So fbar is af
- * averaged over the last ~1 / SUBSTEP_FILTER steps: the balance of a soil at rest, without its
- * fast part.  The water's and the coupling's forces are evaluated once per step, at the water's
- * limits. */
-static int one_step_substeps(struct sim *s, double dt)
-{
-    const int k = s->par.soil_substeps;
-    const double d = dt / k;
+    const int mr = sim_multirate(s);
     int rc = kick_drift(s, dt);
-    for (int j = 1; j <= k && !rc; j++) {
-        rc = soil_substep_drift(s, d);
-        if (!rc && j < k) {
-            rc = soil_sph_substep_rates(s, d);
-            if (!rc) keep_soil_acceleration(s);
-            if (!rc) soil_substep_kick(s, 0.5 * d);
-        }
-    }
+    if (!rc && mr) rc = integrator_substeps_soil(s, dt); /* multi-rate: the k substeps */
     if (rc) return rc;
+    if (s->par.n_bodies > 0) rigid_body_move(s, dt);
     if ((s->par.n_emitters > 0 || s->par.n_outflows > 0) && (rc = emitter_step(s, dt))) return rc;
     s->t += dt;
     s->step++;
     s->dt_prev = dt;
     if (s->step % s->par.reorder_every == 0 && (rc = reorder(s))) return rc;
-    if ((rc = evaluate_rates(s))) return rc;
-    soil_substep_kick(s, 0.5 * d);
-    split_kick_acceleration(s);
-    const long n = s->n;
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; i++) /* the outer kick starts from the soil's velocity after the substeps */
-        if (s->type[i] == SPH_SOIL) {
-            s->vxh[i] = s->vx[i];
-            s->vyh[i] = s->vy[i];
-        }
+    if ((rc = evaluate_rates(s))) return rc; /* multi-rate: af of the new state (integrator_substeps_own_forces) */
+    if (mr) integrator_substeps_finish(s, dt); /* multi-rate: the last substep's kick, the outer kick's a */
     if ((rc = kick_and_check(s, 0.5 * dt))) return rc;
-    if (s->probe_acc) probes_accumulate(s, dt);
-    s->dt = s->par.dt_fixed > 0.0 ? s->par.dt_fixed : sph_dt_limit(s);
-    return 0;
-}
-
-static int one_step(struct sim *s, double dt)
-{
-    if (s->afx) return one_step_substeps(s, dt);
-    int rc = kick_drift(s, dt);
-    if (rc) return rc;
-    if (s->par.n_bodies > 0) rigid_body_move(s, dt); /* prescribed rigid motion, rigid_body.c */
-    if ((s->par.n_emitters > 0 || s->par.n_outflows > 0) && (rc = emitter_step(s, dt))) return rc; /* emitter.c */
-    s->t += dt;
-    s->step++;
-    s->dt_prev = dt;
-    if (s->step % s->par.reorder_every == 0 && (rc = reorder(s))) return rc;
-    if ((rc = evaluate_rates(s))) return rc;
-    if ((rc = kick_and_check(s, 0.5 * dt))) return rc;
-    if (s->probe_acc) probes_accumulate(s, dt); /* time-averaged probes, probes.c */
+    if (s->probe_acc) probes_accumulate(s, dt); /* sph_set_probe_average on */
     s->dt = s->par.dt_fixed > 0.0 ? s->par.dt_fixed : sph_dt_limit(s);
     return 0;
 }

@@ -113,7 +113,7 @@ struct sph_params {
     double seepage_k_startup_factor; /* >= 1, or 0 [1] */
     double seepage_k_startup_end;    /* [s] >= 0 */
     double water_body_force[3]; /* extra acceleration of the water only [m s-2] (seepage drive) */
-    /* Multi-rate stepping of coupled scenes (integrator_leapfrog.c): 0 or 1 steps everything at
+    /* Multi-rate stepping of coupled scenes (integrator_substeps.c): 0 or 1 steps everything at
      * one step; k > 1 steps the water and the coupling at the outer step dt and the soil's own
      * forces and stress at k substeps dt / k inside it (r-RESPA), so the soil's P-wave limit
      * binds the substep only.  Needs seepage = 1. */

@@ -99,7 +99,7 @@ static int field_wanted(const struct sim *s, void **ptr)
     if (ptr == (void **)&s->body) return s->par.n_bodies > 0;
     if (ptr == (void **)&s->rho_rates) return s->par.seepage;
     if (ptr == (void **)&s->afx || ptr == (void **)&s->afy || ptr == (void **)&s->kax || ptr == (void **)&s->kay)
-        return s->par.seepage && s->par.soil_substeps > 1;
+        return sim_multirate(s);
     void **soil[] = { (void **)&s->sxx, (void **)&s->syy, (void **)&s->szz, (void **)&s->sxy,
                       (void **)&s->sxxh, (void **)&s->syyh, (void **)&s->szzh, (void **)&s->sxyh,
                       (void **)&s->dsxx, (void **)&s->dsyy, (void **)&s->dszz, (void **)&s->dsxy,

@@ -80,7 +80,7 @@ struct sim {
     double *dexx, *deyy, *dexy;         /* strain rate [s-1] */
     double *wxy;                        /* spin (dvx/dy - dvy/dx) / 2 of the last rates [s-1] */
     double *gamma_max;                  /* max shear strain sqrt((exx-eyy)^2 + (2 exy)^2) [1] */
-    /* multi-rate stepping (allocated only with par.soil_substeps > 1; integrator_leapfrog.c) */
+    /* multi-rate stepping (allocated only with sim_multirate; integrator_substeps.c) */
     double *afx, *afy;       /* soil: acceleration of its own forces (soil_sph_rates) [m s-2] */
     double *kax, *kay;       /* acceleration of the outer kicks: water a, soil a - af [m s-2] */
     /* rigid bodies (allocated only with par.n_bodies > 0; rigid_body.c) */
@@ -138,6 +138,13 @@ struct sim_field { void **ptr; size_t size; int carried; const char *name; int i
 /* Entry k of the field table into *out: 1, or 0 past the end.
  * Iterate: for (int k = 0; sim_field_at(s, k, &f); k++) ... */
 int sim_field_at(struct sim *s, int k, struct sim_field *out);
+
+/* Multi-rate stepping (params.soil_substeps > 1 in a coupled scene, integrator_substeps.c): the
+ * mode, from the parameters; the arrays afx, afy, kax, kay exist exactly then (sim.c). */
+static inline int sim_multirate(const struct sim *s)
+{
+    return s->par.seepage && s->par.soil_substeps > 1;
+}
 
 /* Write a message into s->errmsg and return code. */
 int sim_error(struct sim *s, int code, const char *fmt, ...)

@@ -416,7 +416,7 @@ int soil_sph_rates(struct sim *s)
     return 0;
 }
 
-/* One soil substep (params.soil_substeps, integrator_leapfrog.c): the pair records of the last
+/* One soil substep (params.soil_substeps, integrator_substeps.c): the pair records of the last
  * full rate evaluation take the moved soil particles, and the soil rates are evaluated again
  * over the same cells.  In a substep d a particle moves by d |v|, far less than a cell (the
  * support 2h); a pair that enters the support in it is found if its cells are adjacent, and one

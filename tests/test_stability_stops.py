@@ -1,4 +1,4 @@
-"""The engine's blow-up detector (integrator_leapfrog.c, kick_and_check) stops runs that would
+"""The engine's blow-up detector (step_checks.c, after each second kick) stops runs that would
 otherwise go on silently wrong (bench_stability's class: energy gain without a stop):
 a closed scene whose mechanical energy E_k + E_p grows by more than stop.max_energy_gain of its
 start (gravity and walls at rest can only take energy out), and any particle faster than the
@@ -63,8 +63,8 @@ def _drop_past_the_left_side(left):
 
 def test_a_particle_through_a_free_slip_side_is_reflected():
     """A free-slip side is a symmetry plane: a particle that crosses it past dx/2 (where no
-    mirror ghost holds it back) is reflected, position and velocity (integrator_leapfrog.c,
-    reflect_at_mirror_sides); through an open side the run stops, naming the particle."""
+    mirror ghost holds it back) is reflected, position and velocity (boundary_ghosts.h,
+    boundary_reflect_at_mirror_sides); through an open side the run stops, naming the particle."""
     sim = _drop_past_the_left_side("free_slip")
     assert sim.field("x").min() < 0.0
     sim.advance_to(0.02)                      # past -dx/2 within ~1 ms, then 19 mm back in

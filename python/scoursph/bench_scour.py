@@ -4,7 +4,7 @@ Scour case B1 (config/scour/B1.yaml) at the study's spacing dx = 5 mm, its overt
 early (scour.seepage_time = ``jet_start``) so that the timed window holds the jet, is stepped
 for ``window`` simulated seconds with output off, with ``scour.soil_substeps`` = 1 (every force
 at the soil's P-wave limit) and the shipped 4 (the soil's own forces in 4 substeps of the water's
-step; integrator_leapfrog.c), on each thread count.  Each timing is repeated (``repeat``,
+step; integrator_substeps.c), on each thread count.  Each timing is repeated (``repeat``,
 interleaved) and the fastest kept.  Reported: particles, steps, wall time, particle-steps/s,
 simulated seconds per wall second, the wall time a whole case (the shipped seepage start-up,
 0.5 s with the raised start-up permeability, + 2.0 s of overtopping) would take at that rate,

@@ -1,4 +1,4 @@
-"""Multi-rate stepping of coupled scenes (time.soil_substeps, core/integrator_leapfrog.c): the
+"""Multi-rate stepping of coupled scenes (time.soil_substeps, core/integrator_substeps.c): the
 water and the coupling step at the water's limits and the soil's own forces and stress at k
 substeps inside each step.  The coupling's checks of test_seepage.py (Darcy, Terzaghi's effective
 stress and critical gradient) are run again with 4 substeps against the same references and
