@@ -83,7 +83,7 @@ SPH_PARAM(double, seepage_k_startup_factor, 1, 0.0, "1", "k x this factor during
 SPH_PARAM(double, seepage_k_startup_end, 1, 0.0, "s", "end of the start-up, >= 0; 0: none")
 SPH_PARAM(double, water_body_force, 3, 0.0, "m s-2", "extra acceleration of the water only (seepage drive)")
 
-/* Multi-rate stepping of coupled scenes (integrator_leapfrog.c): 0 or 1 steps everything at one
+/* Multi-rate stepping of coupled scenes (integrator_substeps.c): 0 or 1 steps everything at one
  * step; k > 1 steps the water and the coupling at the outer step dt and the soil's own forces and
  * stress at k substeps dt / k inside it (r-RESPA), so the soil's P-wave limit binds the substep
  * only.  Needs seepage = 1. */
