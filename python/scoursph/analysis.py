@@ -13,13 +13,12 @@ from typing import Mapping
 
 import numpy as np
 
+from .constants import FLUID
 from .reader import Run, open_run
-
-FLUID = 0
 
 
 def front_position(x: np.ndarray, kind: np.ndarray) -> float:
-    """Largest x of the fluid particles (kind == 0) [m]."""
+    """Largest x of the fluid particles (kind == FLUID) [m]."""
     xf = np.asarray(x)[np.asarray(kind) == FLUID]
     return float(xf.max()) if xf.size else math.nan
 
@@ -70,7 +69,7 @@ def dambreak_scales(cfg: Mapping) -> tuple[float, float, float]:
         xs = [v[0] for v in b["vertices"]]
     x_wall = float(cfg["domain"]["lo"][0])
     a = max(xs) - x_wall
-    g = math.hypot(*cfg.get("gravity", [0.0, -9.81]))
+    g = math.hypot(*cfg["gravity"])
     return float(a), float(g), x_wall
 
 
@@ -137,16 +136,6 @@ def couette_startup(y: np.ndarray, t: float, v0: float, gap: float, nu: float, t
     series = (2 * v0 / (n * np.pi) * (-1.0) ** n * np.sin(n * np.pi * np.asarray(y) / gap)
               * np.exp(-nu * n**2 * np.pi**2 * t / gap**2))
     return v0 * np.asarray(y) / gap + series.sum(axis=0)
-
-
-def shepard_cubic(x, y, q, px, py, h) -> np.ndarray:
-    """Shepard-normalised cubic-spline interpolation of particle values q at points (px, py)."""
-    out = np.empty(len(px))
-    for k, (a, b) in enumerate(zip(px, py)):
-        r = np.hypot(x - a, y - b) / h
-        w = np.where(r < 1, 2 / 3 - r**2 + 0.5 * r**3, np.where(r < 2, (2 - r) ** 3 / 6, 0.0))
-        out[k] = (w * q).sum() / w.sum()
-    return out
 
 
 def load_reference_csv(path: str | os.PathLike) -> dict[str, np.ndarray]:

@@ -24,6 +24,7 @@ import numpy as np
 from . import reference
 from .analysis import dambreak_scales, front_error, front_position, load_front_reference
 from .config import load_config
+from .constants import FLUID, SCREEN, SOIL, WALL
 from .errors import SimulationUnstable
 from .simulation import Simulation, set_threads
 
@@ -108,7 +109,8 @@ def seepage_run(dx: float, threads: int, t_end: float = SEEPAGE_T_END, config: P
     config = config or _find(None, "config/validation/seepage_darcy.yaml")
     sim = Simulation(config, overrides=[f"particles.spacing={dx!r}"], threads=threads)
     k = sim.params["seepage_k"]
-    counts = {name: int(np.sum(sim.type == t)) for name, t in (("water", 0), ("soil", 3), ("walls", 1), ("screens", 4))}
+    counts = {name: int(np.sum(sim.type == t)) for name, t in (("water", FLUID), ("soil", SOIL), ("walls", WALL),
+                                                                  ("screens", SCREEN))}
     ks, status = [], "ok"
     for t in np.linspace(t_end / 10, t_end, 10):
         try:

@@ -49,9 +49,11 @@ import numpy as np
 
 from . import bearing as _bearing
 from . import reference
-from .analysis import couette_startup, load_front_reference, load_reference_csv, shepard_cubic
+from .analysis import couette_startup, load_front_reference, load_reference_csv
+from .constants import FLUID
 from .bench import _find, _load_average, _machine, full_run, seepage_run
 from .errors import SimulationUnstable
+from .kernel import shepard
 from .plots import observed_order
 from .simulation import Simulation, set_threads
 
@@ -98,7 +100,7 @@ def couette(dx: float) -> dict:
     v0, gap, nu = 2.5e-5, 1e-3, 1e-6  # config/validation/couette.yaml
 
     def rms(sim, t):
-        f = sim.type == 0
+        f = sim.type == FLUID
         return float(np.sqrt(np.mean((sim.vx[f] - couette_startup(sim.y[f], t, v0, gap, nu)) ** 2)) / v0)
     r = _run("config/validation/couette.yaml", dx, rms, COUETTE_TIMES)
     r["error"] = max(r.pop("samples")) if r["status"] == "ok" else math.nan
@@ -113,10 +115,10 @@ def cavity(dx: float) -> dict:
     h = 1.2 * dx  # particles.h_factor of cavity.yaml
 
     def centrelines(sim, t):
-        f = sim.type == 0
+        f = sim.type == FLUID
         x, y = sim.x[f], sim.y[f]
-        u = shepard_cubic(x, y, sim.vx[f], np.full(iu.sum(), 0.5), gu["y"][iu], h)
-        v = shepard_cubic(x, y, sim.vy[f], gv["x"][iv], np.full(iv.sum(), 0.5), h)
+        u = shepard(x, y, sim.vx[f], zip(np.full(iu.sum(), 0.5), gu["y"][iu]), h)
+        v = shepard(x, y, sim.vy[f], zip(gv["x"][iv], np.full(iv.sum(), 0.5)), h)
         return np.concatenate([u, v])
     r = _run("config/validation/cavity.yaml", dx, centrelines, CAVITY_TIMES)
     if r["status"] == "ok":

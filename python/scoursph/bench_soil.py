@@ -25,11 +25,11 @@ import numpy as np
 from .bench import FULL_THREADS, _find, _load_average, _machine, spacing_for, timed_advance
 from .analysis import dambreak_scales, deposit_front
 from .config import load_config
+from .constants import SOIL
 from .errors import SimulationUnstable
 from .simulation import Simulation, set_threads
 
 SPACINGS = (0.0025, 0.00125)
-SOIL_KIND = 3
 
 
 def _collapse_geometry(cfg: dict) -> tuple[float, float]:
@@ -46,7 +46,7 @@ def collapse_full(config: Path, dx: float, t_end: float) -> dict:
         sim.advance_to(t_end)
     except SimulationUnstable as e:
         status = f"unstable: {e}"
-    soil = sim.type == SOIL_KIND
+    soil = sim.type == SOIL
     runout = (deposit_front(sim.x[soil], dx * dx) - L0) / L0
     farthest = (float(sim.x[soil].max()) - L0) / L0
     law = 1.2 * H0 / L0
@@ -83,7 +83,7 @@ def run_soil_bench(spacings: Sequence[float] = SPACINGS, threads: Sequence[int] 
                     log(f"bench --soil: timing collapse dx = {dx:g} m on {nt} thread(s), first {window:g} s "
                         f"({k + 1}/{repeat})")
                     sim = Simulation(config, [f"particles.spacing={dx!r}"], threads=nt)
-                    n_soil = int(np.sum(sim.type == SOIL_KIND))
+                    n_soil = int(np.sum(sim.type == SOIL))
                     soil_rows.append(dict(spacing=dx, soil=n_soil, **timed_advance(sim, window)))
                     log(f"bench --soil: timing dam break with {n_soil} fluid particles on {nt} thread(s)")
                     wsim = Simulation(water, [f"particles.spacing={spacing_for(n_soil, width)!r}"], threads=nt)

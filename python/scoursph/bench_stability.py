@@ -25,6 +25,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from .bench import _find, _load_average, _machine
+from .constants import FLUID, SOIL
 from .errors import ConfigError, SimulationUnstable
 from .simulation import Simulation, set_threads
 
@@ -43,7 +44,7 @@ BASE = {"water": dict(sound_speed_factor=10.0, av_alpha=0.1), "soil": dict(av_al
 
 
 def _energy(sim: Simulation, g: float, y0: float) -> tuple[float, float]:
-    moving = (sim.type == 0) | (sim.type == 3)
+    moving = (sim.type == FLUID) | (sim.type == SOIL)
     m = sim.mass[moving]
     ek = 0.5 * float(np.sum(m * (sim.vx[moving] ** 2 + sim.vy[moving] ** 2)))
     return ek, float(np.sum(m * g * (sim.y[moving] - y0)))
@@ -52,11 +53,11 @@ def _energy(sim: Simulation, g: float, y0: float) -> tuple[float, float]:
 def check_state(sim: Simulation, e0: float, ep0: float, g: float) -> str | None:
     """The first failed independent check of the current state, or None."""
     cfg = sim.config
-    moving = (sim.type == 0) | (sim.type == 3)
+    moving = (sim.type == FLUID) | (sim.type == SOIL)
     for k in ("x", "y", "vx", "vy", "rho", "p"):
         if not np.all(np.isfinite(sim.field(k)[moving])):
             return f"non-finite {k} at t = {sim.time:.4g} s"
-    water = sim.type == 0
+    water = sim.type == FLUID
     if water.any():
         err, bound = float(np.abs(sim.rho[water] / sim.params["rho0"] - 1).max()), sim.params["max_density_error"]
         if err > bound:

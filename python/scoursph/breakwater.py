@@ -34,6 +34,8 @@ from dataclasses import dataclass, asdict, field
 
 import numpy as np
 
+from .constants import G
+
 COUNTERMEASURES = ("none", "widen_raise", "widen_raise_sheetpile")
 
 
@@ -269,7 +271,7 @@ def scour_scene(case: dict) -> dict:
     bwp = dict(case.get("breakwater", {}))
     bwp.setdefault("x_toe", _lattice(spec["sea_length"], dx))
     bw = Breakwater(**bwp)
-    H, g = bw.mound_height, 9.81
+    H, g = bw.mound_height, G
     sea, land = spec["land_level"] + spec["head"], spec["land_level"]
     if not H < land <= sea < H + bw.caisson_height:
         raise ValueError(f"scour case: levels must satisfy mound_height < land_level <= seaside level < caisson top "

@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from . import reference
+from .constants import FLUID, G, SOIL, WALL
 from .analysis import dambreak_front, dambreak_scales, front_error, load_front_reference
 from .reader import open_run
 
@@ -245,7 +246,7 @@ def scour_snapshots(h5: str | os.PathLike, out: str | os.PathLike, times=(0.5, 1
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .seepage import interpolate
+    from .kernel import shepard
 
     run = open_run(h5)
     cfg = run.config
@@ -265,7 +266,7 @@ def scour_snapshots(h5: str | os.PathLike, out: str | os.PathLike, times=(0.5, 1
         fr = run.frame(k)
         typ, x, y = fr["type"].values, fr["x"].values, fr["y"].values
         vx, vy = fr["vx"].values, fr["vy"].values
-        soil, water, wall = typ == 3, typ == 0, typ == 1
+        soil, water, wall = typ == SOIL, typ == FLUID, typ == WALL
         view = (np.abs(x - xc) < window + 0.05) & (y < z0 + 0.15)
         ax = axes[row, 0]
         ax.scatter(x[wall & view], y[wall & view], s=3, c="0.3", marker="s")
@@ -282,13 +283,13 @@ def scour_snapshots(h5: str | os.PathLike, out: str | os.PathLike, times=(0.5, 1
         sv = soil & view
         if sv.any() and water.any():
             pts = list(zip(x[sv], y[sv]))
-            uw = interpolate(x[water], y[water], vx[water], pts, h)
-            vw = interpolate(x[water], y[water], vy[water], pts, h)
-            fx = 1000.0 * 9.81 * n_por * (uw - vx[sv]) / k_m_s
-            fy = 1000.0 * 9.81 * n_por * (vw - vy[sv]) / k_m_s
+            uw = shepard(x[water], y[water], vx[water], pts, h)
+            vw = shepard(x[water], y[water], vy[water], pts, h)
+            fx = 1000.0 * G * n_por * (uw - vx[sv]) / k_m_s
+            fy = 1000.0 * G * n_por * (vw - vy[sv]) / k_m_s
             ok = np.isfinite(fx) & np.isfinite(fy)
             ax.quiver(x[sv][ok], y[sv][ok], fx[ok], fy[ok], color="tab:red", width=0.002,
-                      scale=40 * 1000.0 * 9.81)
+                      scale=40 * 1000.0 * G)
         ax.set_title("seepage force on the soil, f = gamma_w n (v_w - v_s)/k (arrow of gamma_w = 1/40 cell)",
                      fontsize=8)
         for ax in axes[row]:

@@ -29,9 +29,11 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .config import has_water, is_seepage
+from .constants import (DENSITY_CONTINUITY, DENSITY_SUMMATION, FLUID, SCREEN, SIDE_FREE_SLIP, SIDE_OPEN,
+                        SIDE_PERIODIC, SOIL, WALL, WALL_REPULSIVE)
 from .errors import ConfigError
+from .kernel import cubic_norm_2d, cubic_shape
 
-FLUID, WALL, WALL_REPULSIVE, SOIL, SCREEN = 0, 1, 2, 3, 4
 STRESS = ("sxx", "syy", "szz", "sxy")
 SIDES = ("left", "right", "bottom", "top")
 
@@ -144,9 +146,7 @@ def lattice_kernel_sum(h_factor: float) -> float:
     discrete kernel integral, 1 only in the continuum limit)."""
     n = int(math.ceil(2.0 * h_factor)) + 1
     i, j = np.meshgrid(np.arange(-n, n + 1), np.arange(-n, n + 1))
-    q = np.hypot(i, j) / h_factor
-    w = np.where(q < 1, 2 / 3 - q**2 + 0.5 * q**3, np.where(q < 2, (2 - q) ** 3 / 6, 0.0))
-    return float(15.0 / (7.0 * math.pi * h_factor**2) * w.sum())
+    return float(cubic_norm_2d(h_factor) * cubic_shape(np.hypot(i, j) / h_factor).sum())
 
 
 def _tait_density(p, rho0, c0, gamma):
@@ -420,8 +420,9 @@ def _side_walls(cfg, ps: ParticleSet):
             ps.add(pos[0], pos[1], vel[0], vel[1], rho0, m, WALL_REPULSIVE)
 
 
-SIDE_CODE = {"open": 0, "no_slip": 0, "repulsive": 0, "free_slip": 1, "periodic": 2}
-DENSITY_CODE = {"continuity": 0, "summation": 1}
+SIDE_CODE = {"open": SIDE_OPEN, "no_slip": SIDE_OPEN, "repulsive": SIDE_OPEN,   # particle walls: open to the engine
+             "free_slip": SIDE_FREE_SLIP, "periodic": SIDE_PERIODIC}
+DENSITY_CODE = {"continuity": DENSITY_CONTINUITY, "summation": DENSITY_SUMMATION}
 
 
 def soil_params(cfg) -> dict:

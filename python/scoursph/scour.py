@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-G = 9.81
+from .constants import G, SOIL
 
 
 def bed_particles(x, y, dx, min_neighbours=3):
@@ -147,7 +147,7 @@ def scour_dataset(h5, bed_neighbours=3):
     t = np.asarray(run.times, float) - float(meta["overflow_start"])
     zs = np.full((len(t), len(x_grid)), np.nan)
     for k, fr in enumerate(run.frames()):
-        soil = fr["type"].values == 3
+        soil = fr["type"].values == SOIL
         zs[k] = soil_surface(fr["x"].values[soil], fr["y"].values[soil], x_grid, dx, bed_neighbours)
     z0, xc, xe = float(meta["z0"]), float(meta["x_caisson"]), float(meta["x_edge"])
     SD = np.array([scour_depth(x_grid, z, z0, xc, xe) for z in zs])

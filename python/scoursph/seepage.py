@@ -11,41 +11,19 @@ two points, i = (h_1 - h_2) / |x_1 - x_2|, is positive from the higher head to t
 from __future__ import annotations
 
 import math
-from typing import Iterable, Sequence
-
 import numpy as np
 
-FLUID, SOIL = 0, 3
-G_STD = 9.81
-
-
-def cubic_spline_2d(r: np.ndarray, h: float) -> np.ndarray:
-    """2D cubic spline W(r, h) [m-2] (Monaghan 1992), the engine's kernel."""
-    q = np.asarray(r) / h
-    w = np.where(q < 1, 2 / 3 - q**2 + 0.5 * q**3, np.where(q < 2, (2 - q) ** 3 / 6, 0.0))
-    return 15.0 / (7.0 * math.pi * h * h) * w
-
-
-def interpolate(x, y, values, points: Iterable[Sequence[float]], h: float, volume=None) -> np.ndarray:
-    """Shepard-normalised kernel interpolation sum_a V_a q_a W_a / sum_a V_a W_a of particle
-    values at each point (NaN where no particle is within 2h); V_a = 1 when volume is None."""
-    x, y, values = (np.asarray(a, float) for a in (x, y, values))
-    vol = np.ones_like(x) if volume is None else np.asarray(volume, float)
-    out = []
-    for px, py in points:
-        w = vol * cubic_spline_2d(np.hypot(x - px, y - py), h)
-        s = w.sum()
-        out.append((w * values).sum() / s if s > 0 else math.nan)
-    return np.array(out)
+from .constants import FLUID, G, SOIL
+from .kernel import shepard
 
 
 def water_pressure(x, y, p, kind, points, h: float) -> np.ndarray:
     """Water (pore) pressure [Pa] interpolated from the water particles at each point."""
     m = np.asarray(kind) == FLUID
-    return interpolate(np.asarray(x)[m], np.asarray(y)[m], np.asarray(p)[m], points, h)
+    return shepard(np.asarray(x)[m], np.asarray(y)[m], np.asarray(p)[m], points, h)
 
 
-def hydraulic_head(p, y, rho_w: float = 1000.0, g: float = G_STD):
+def hydraulic_head(p, y, rho_w: float = 1000.0, g: float = G):
     """Hydraulic head h = p / (rho_w g) + y [m]."""
     return np.asarray(p) / (rho_w * g) + np.asarray(y)
 
@@ -58,7 +36,7 @@ def hydraulic_gradient(head_1, head_2, distance: float):
 
 
 def gradient_between(x, y, p, kind, point_1, point_2, h: float, rho_w: float = 1000.0,
-                     g: float = G_STD) -> float:
+                     g: float = G) -> float:
     """Hydraulic gradient from point_1 to point_2 from the SPH-interpolated water pressure."""
     pr = water_pressure(x, y, p, kind, [point_1, point_2], h)
     heads = hydraulic_head(pr, [point_1[1], point_2[1]], rho_w, g)
@@ -90,7 +68,7 @@ def darcy_flux(y, vy, kind, y_section: float, half_width: float, x_range=(-math.
     return float(vy[w].mean() - (vy[s].mean() if s.any() else 0.0))
 
 
-def probe_gradient(probes, upper: str, lower: str, rho_w: float = 1000.0, g: float = G_STD):
+def probe_gradient(probes, upper: str, lower: str, rho_w: float = 1000.0, g: float = G):
     """Hydraulic gradient i = (h_upper - h_lower) / distance between two named probes of a
     run.probes() dataset, over time (an xarray DataArray, units 1)."""
     a, b = probes.sel(probe=upper), probes.sel(probe=lower)

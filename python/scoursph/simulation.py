@@ -11,6 +11,7 @@ import numpy as np
 
 from . import _core
 from .config import config_hash, dump_config, load_config, resolve_config
+from .constants import SCREEN, WALL
 from .errors import ConfigError, ScourSphError, SimulationUnstable
 from .reader import BODY_SERIES, bodies_dataset
 from .scene import body_specs, build_scene, flow_specs
@@ -95,7 +96,7 @@ class Simulation:
         for k, o in enumerate(self.outflows, start=1):
             self._check(lib.sph_outflow_set(self._sim, k, o["name"].encode(), *o["lo"], *o["hi"], o["start"]), ConfigError)
         n = len(arrays["x"])
-        has_walls = bool(np.any((arrays["type"] == 1) | (arrays["type"] == 4)))  # dummy walls, screens
+        has_walls = bool(np.any((arrays["type"] == WALL) | (arrays["type"] == SCREEN)))  # dummy walls, screens
         self._check(lib.sph_alloc_particles(self._sim, n, 1 if has_walls else 0))
         for k, v in arrays.items():
             if k.startswith("wall_") and not has_walls:

@@ -18,7 +18,7 @@ import pytest
 
 import scoursph
 
-from .reference import CONFIG, cubic_shepard, load_csv
+from .reference import CONFIG, load_csv, shepard
 
 
 @pytest.mark.parametrize("spacing", [0.025, pytest.param(0.02, marks=pytest.mark.slow)])
@@ -35,8 +35,8 @@ def test_cavity_centrelines(spacing):
         sim.advance_to(t)
         f = sim.type == 0
         x, y = sim.x[f], sim.y[f]
-        u_sum += cubic_shepard(x, y, sim.vx[f], np.full(iu.sum(), 0.5), gu["y"][iu], h)
-        v_sum += cubic_shepard(x, y, sim.vy[f], gv["x"][iv], np.full(iv.sum(), 0.5), h)
+        u_sum += shepard(x, y, sim.vx[f], zip(np.full(iu.sum(), 0.5), gu["y"][iu]), h)
+        v_sum += shepard(x, y, sim.vy[f], zip(gv["x"][iv], np.full(iv.sum(), 0.5)), h)
     du = np.abs(u_sum / len(times) - gu["u"][iu])
     dv = np.abs(v_sum / len(times) - gv["v"][iv])
     assert du.max() < 0.05, du.round(3)
