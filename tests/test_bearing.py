@@ -12,7 +12,7 @@ import yaml
 from scoursph import bench_accuracy
 from scoursph.bearing import (COHESIVE, PRANDTL_NC, cohesive_prandtl, footing_width, half_domain, half_fits,
                               surface_pressure)
-from scoursph.config import load_config
+from scoursph.scene.config import load_config
 from scoursph.bench import _find
 from scoursph.errors import ConfigError
 

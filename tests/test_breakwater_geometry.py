@@ -1,10 +1,10 @@
-"""Breakwater scene geometry (scoursph.breakwater): the issue's documented default dimensions,
+"""Breakwater scene geometry (scoursph.scene.breakwater): the issue's documented default dimensions,
 countermeasures, probes, parameter checks and the figure."""
 import numpy as np
 import pytest
 
-from scoursph import breakwater as bwm
-from scoursph.breakwater import Breakwater, polygon_area
+from scoursph.scene import breakwater as bwm
+from scoursph.scene.breakwater import Breakwater, polygon_area
 
 
 def test_default_mound_has_the_documented_dimensions():
@@ -27,7 +27,7 @@ def test_default_layer_covers_the_landside_without_a_width_of_its_own():
     """The default layer is the study's 1 cm only: the shoulder raised by it, the slope covered
     (the mound 1.5 x 1 cm wider at every height), the top's edge where it was, so the overtopping
     jet (the scour defaults' q and z_f, free fall at the critical velocity) lands beyond it."""
-    from scoursph.breakwater import SCOUR_DEFAULTS
+    from scoursph.scene.breakwater import SCOUR_DEFAULTS
     g, q, zf = 9.81, SCOUR_DEFAULTS["overflow_flux"], SCOUR_DEFAULTS["fall_height"]
     x_jet = (g * q) ** (1 / 3) * np.sqrt(2 * zf / g)
     R = g ** -0.25 * q ** 0.5 * zf ** 0.25
@@ -65,7 +65,7 @@ def test_countermeasures(widen):
 def test_probes_lie_inside_the_mound_where_documented():
     b = Breakwater()
     pr = b.probes()
-    from scoursph.scene import point_in_polygon
+    from scoursph.scene.builder import point_in_polygon
     for name, (x, y) in pr.items():
         assert point_in_polygon(np.array([x]), np.array([y]), b.mound())[0], name
     assert pr["CH2"][1] == pytest.approx(0.065)

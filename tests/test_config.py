@@ -234,7 +234,7 @@ def test_soil_substeps_refused_with_rigid_bodies(tmp_path):
 def test_startup_permeability_refused_when_out_of_range(tmp_path):
     """materials.soil.permeability.startup: factor >= 1 and end >= 0 (schema, naming the key), in
     the C core too; a scour case's raised start-up must end by the overtopping."""
-    from scoursph.breakwater import scour_scene
+    from scoursph.scene.breakwater import scour_scene
     cfg = load_config(Path(__file__).resolve().parents[1] / "config" / "scour" / "B1.yaml")
     cfg["materials"]["soil"]["permeability"]["startup"] = dict(factor=0.5, end=0.1)
     assert_rejected(tmp_path, cfg, "permeability", "factor")

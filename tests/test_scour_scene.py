@@ -1,4 +1,4 @@
-"""Scour scenes (scoursph.breakwater.scour_scene, config/scour/*.yaml): the five cases build
+"""Scour scenes (scoursph.scene.breakwater.scour_scene, config/scour/*.yaml): the five cases build
 from their configs with the documented geometry, start hydrostatic and at rest, and bad case
 configs fail before any run with the key named."""
 import numpy as np
@@ -6,7 +6,7 @@ import pytest
 
 import scoursph
 from scoursph import ConfigError
-from scoursph.breakwater import Breakwater, polygon_area
+from scoursph.scene.breakwater import Breakwater, polygon_area
 
 from scenes import REPO
 

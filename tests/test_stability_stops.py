@@ -8,7 +8,7 @@ import pytest
 
 import scoursph
 from scoursph.errors import SimulationUnstable
-from scoursph.scene import is_closed
+from scoursph.scene.builder import is_closed
 
 from scenes import REPO
 

@@ -13,7 +13,7 @@ if "OMP_WAIT_POLICY" not in _os.environ and "GOMP_SPINCOUNT" not in _os.environ:
 # (unless OPENBLAS_NUM_THREADS is set; it takes effect only where numpy is not loaded yet).
 _os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 from .errors import ScourSphError, ConfigError, SimulationUnstable
-from .config import load_config, resolve_config
+from .scene.config import load_config, resolve_config
 from .simulation import Simulation
 from .reader import open_run
 

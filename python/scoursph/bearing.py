@@ -34,7 +34,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .config import load_config
+from .scene.config import load_config
 from .simulation import Simulation
 
 REPO = Path(__file__).resolve().parents[2]

@@ -23,7 +23,7 @@ import numpy as np
 
 from . import reference
 from .analysis import dambreak_scales, front_error, front_position, load_front_reference
-from .config import load_config
+from .scene.config import load_config
 from .constants import FLUID, SCREEN, SOIL, WALL
 from .errors import SimulationUnstable
 from .simulation import Simulation, set_threads

@@ -19,7 +19,7 @@ from typing import Callable, Sequence
 
 from .bench import _find, _load_average, _machine, timed_advance
 from .bench_soil import _best
-from .breakwater import SCOUR_DEFAULTS
+from .scene.breakwater import SCOUR_DEFAULTS
 from .simulation import Simulation, set_threads
 
 CASE_SECONDS = SCOUR_DEFAULTS["seepage_time"] + SCOUR_DEFAULTS["overflow_time"]

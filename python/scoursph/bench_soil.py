@@ -24,7 +24,7 @@ import numpy as np
 
 from .bench import FULL_THREADS, _find, _load_average, _machine, spacing_for, timed_advance
 from .analysis import dambreak_scales, deposit_front
-from .config import load_config
+from .scene.config import load_config
 from .constants import SOIL
 from .errors import SimulationUnstable
 from .simulation import Simulation, set_threads

@@ -25,7 +25,7 @@ import numpy as np
 import xarray as xr
 
 from .analysis import dambreak_scales, front_error, front_position, load_front_reference
-from .config import config_hash
+from .scene.config import config_hash
 from .reader import open_run
 from .study import AXES, axis_attrs
 

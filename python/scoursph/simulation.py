@@ -10,11 +10,11 @@ from typing import Callable, Iterable, Mapping
 import numpy as np
 
 from . import _core
-from .config import config_hash, dump_config, load_config, resolve_config
+from .scene.config import config_hash, dump_config, load_config, resolve_config
 from .constants import SCREEN, WALL
 from .errors import ConfigError, ScourSphError, SimulationUnstable
 from .reader import BODY_SERIES, bodies_dataset
-from .scene import body_specs, build_scene, flow_specs
+from .scene.builder import body_specs, build_scene, flow_specs
 
 ffi, lib = _core.ffi, _core.lib
 

@@ -21,7 +21,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
-from .config import apply_overrides, dump_config, load_config, resolve_config, yaml_load
+from .scene.config import apply_overrides, dump_config, load_config, resolve_config, yaml_load
 from .errors import ConfigError
 
 
@@ -229,11 +229,11 @@ def config_errors(config: Mapping, schema_path: str | Path | None = None) -> str
     import jsonschema
     import yaml
 
-    from .config import _describe, _key
+    from .scene.config import describe_error
 
     schema = yaml.safe_load(Path(schema_path).read_text() if schema_path else study_schema_text())
     errs = sorted(jsonschema.Draft202012Validator(schema).iter_errors(config), key=lambda e: list(map(str, e.absolute_path)))
-    return "; ".join(_describe(e) for e in errs[:5]) or "the config does not match its schema"
+    return "; ".join(describe_error(e) for e in errs[:5]) or "the config does not match its schema"
 
 
 def axis_attrs(axis: str) -> dict:

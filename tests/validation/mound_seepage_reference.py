@@ -1,5 +1,5 @@
 """Reference solution of the steady seepage through the breakwater mound of the scour scenes
-(scoursph.breakwater; tests/validation/test_scour_seepage.py).
+(scoursph.scene.breakwater; tests/validation/test_scour_seepage.py).
 
 ``LaplaceMound``: a finite-volume solution of Laplace's equation for the piezometric head,
 div(k grad h) = 0 with k uniform, in the soil of the scene: the mound polygon (and the
@@ -121,7 +121,7 @@ class LaplaceSeepage:
 
 
 class LaplaceMound(LaplaceSeepage):
-    """The soil of a ``scoursph.breakwater.Breakwater`` (mound, layer; less caisson and sheet
+    """The soil of a ``scoursph.scene.breakwater.Breakwater`` (mound, layer; less caisson and sheet
     pile) under the levels ``sea`` (seaward of the caisson) and ``land`` [m]."""
 
     def __init__(self, bw, sea: float, land: float, cell: float = 0.001):

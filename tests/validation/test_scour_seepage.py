@@ -1,4 +1,4 @@
-"""Steady seepage through the breakwater mound of the scour scenes (config/scour, scoursph.breakwater)
+"""Steady seepage through the breakwater mound of the scour scenes (config/scour, scoursph.scene.breakwater)
 against an independent reference: the finite-volume Laplace solution of the same geometry
 (tests/validation/mound_seepage_reference.py).  Its solver is the sheet-pile validation's
 (checked there against the conformal-mapping closed form) generalised to polygons; it reproduces
@@ -31,7 +31,7 @@ import json
 import numpy as np
 import pytest
 
-from scoursph.breakwater import Breakwater
+from scoursph.scene.breakwater import Breakwater
 
 from .mound_seepage_reference import LaplaceMound, LaplaceSeepage
 from .scour_runs import run_cases, start_up_mean

@@ -1,4 +1,4 @@
-"""The breakwater scour cases (config/scour/{A,B1,B2,C,D}.yaml, scoursph.breakwater) run as
+"""The breakwater scour cases (config/scour/{A,B1,B2,C,D}.yaml, scoursph.scene.breakwater) run as
 shipped, at the CI-sized spacing dx = 0.01 m (0.5 s of seepage start-up, 2.0 s of overtopping),
 against the trends the study found in both its experiment and its SPH (the scour issue):
 
@@ -23,7 +23,7 @@ alone), run two at a time on one thread each, with the shipped 4 soil substeps p
 import numpy as np
 import pytest
 
-from scoursph.breakwater import Breakwater
+from scoursph.scene.breakwater import Breakwater
 from scoursph.reader import open_run
 
 from .scour_runs import run_cases, start_up_mean

@@ -34,7 +34,9 @@ from dataclasses import dataclass, asdict, field
 
 import numpy as np
 
-from .constants import G
+from ..constants import G
+from ..errors import ConfigError
+from .config import register_scene_builder
 
 COUNTERMEASURES = ("none", "widen_raise", "widen_raise_sheetpile")
 
@@ -382,3 +384,16 @@ def scour_scene(case: dict) -> dict:
                   soil_substeps=int(spec["soil_substeps"])),
         output=dict(interval=0.05),
     )
+
+
+def _build_scour_case(case: dict) -> dict:
+    """The registered builder of a config {scour: case} (config.register_scene_builder)."""
+    try:
+        return scour_scene(case)
+    except (ValueError, TypeError) as e:
+        msg = str(e)
+        key = msg.split(":", 1)[0] if msg.startswith("breakwater.") else "scour"
+        raise ConfigError(f"{key}: {msg}") from None
+
+
+register_scene_builder("scour", _build_scour_case)

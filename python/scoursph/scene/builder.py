@@ -29,10 +29,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .config import has_water, is_seepage
-from .constants import (DENSITY_CONTINUITY, DENSITY_SUMMATION, FLUID, SCREEN, SIDE_FREE_SLIP, SIDE_OPEN,
+from ..constants import (DENSITY_CONTINUITY, DENSITY_SUMMATION, FLUID, SCREEN, SIDE_FREE_SLIP, SIDE_OPEN,
                         SIDE_PERIODIC, SOIL, WALL, WALL_REPULSIVE)
-from .errors import ConfigError
-from .kernel import cubic_norm_2d, cubic_shape
+from ..errors import ConfigError
+from ..kernel import cubic_norm_2d, cubic_shape
 
 STRESS = ("sxx", "syy", "szz", "sxy")
 SIDES = ("left", "right", "bottom", "top")

@@ -11,12 +11,12 @@ import json
 import re
 from importlib import resources
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any, Callable, Iterable, Mapping
 
 import jsonschema
 import yaml
 
-from .errors import ConfigError
+from ..errors import ConfigError
 
 _SCHEMA = None
 
@@ -45,25 +45,27 @@ def scene_schema() -> dict:
     return _SCHEMA
 
 
-def _key(path: Iterable) -> str:
+def dotted_key(path: Iterable) -> str:
+    """The dotted key of a path in a config: ``blocks[0].lo``."""
     parts = []
     for p in path:
         parts.append(f"[{p}]" if isinstance(p, int) else ("." + str(p) if parts else str(p)))
     return "".join(parts) or "<root>"
 
 
-def _describe(err: jsonschema.ValidationError) -> str:
+def describe_error(err: jsonschema.ValidationError) -> str:
+    """A schema violation as ``dotted.key: what is wrong``."""
     path = list(err.absolute_path)
     if err.validator == "additionalProperties":
         allowed = sorted(err.schema.get("properties", {}))
         extra = sorted(set(err.instance) - set(allowed))
-        keys = ", ".join(_key(path + [e]) for e in extra)
+        keys = ", ".join(dotted_key(path + [e]) for e in extra)
         return f"{keys}: unknown key (allowed here: {', '.join(allowed)})"
     if err.validator == "required":
-        return f"{_key(path)}: {err.message}"
+        return f"{dotted_key(path)}: {err.message}"
     if err.validator == "enum":
-        return f"{_key(path)}: {err.instance!r} is not one of {err.validator_value}"
-    return f"{_key(path)}: {err.message}"
+        return f"{dotted_key(path)}: {err.instance!r} is not one of {err.validator_value}"
+    return f"{dotted_key(path)}: {err.message}"
 
 
 def _fill_defaults(schema: Mapping, node: Any, root: Mapping) -> Any:
@@ -295,22 +297,38 @@ def _check_bodies(cfg: dict) -> None:
                                       f"particles fill exactly its width ({where})")
 
 
-def _expand_scour(cfg: Mapping) -> dict:
-    """The scene of a scour case {scour: {...}} (scoursph.breakwater.scour_scene)."""
-    from .breakwater import scour_scene
-    extra = sorted(set(cfg) - {"scour"})
+# -- configs that a scene is built from ------------------------------------------------
+# A config {key: {...}} holding one registered key (and nothing else) is not a scene: its scene
+# is built from that section by the builder registered for the key (e.g. "scour", a breakwater
+# scour case: scene/breakwater.py registers it), then validated like any scene.  The builders
+# register themselves, so this module knows none of them.
+SCENE_BUILDERS: dict[str, Callable[[dict], dict]] = {}
+
+
+def register_scene_builder(key: str, build: Callable[[dict], dict]) -> None:
+    """Build the scene of a config {key: section} with ``build(section)`` (a dict); ``build``
+    raises ConfigError naming the key (``key.sub: ...``) when the section is bad."""
+    SCENE_BUILDERS[key] = build
+
+
+def _expand(cfg: Mapping) -> Mapping:
+    """The scene of a config holding a registered key; any other config as it is."""
+    key = next((k for k in SCENE_BUILDERS if k in cfg), None)
+    if key is None:
+        return cfg
+    extra = sorted(set(cfg) - {key})
     if extra:
-        raise ConfigError(f"scour: unknown key in a scene config with {', '.join(extra)} (a scour case config "
-                          f"holds only the key 'scour', its scene is built from it)")
-    case = cfg["scour"]
-    if not isinstance(case, Mapping):
-        raise ConfigError(f"scour: must be a mapping, got {type(case).__name__}")
+        raise ConfigError(f"{key}: unknown key in a scene config with {', '.join(extra)} (a {key} case config "
+                          f"holds only the key '{key}', its scene is built from it)")
+    section = cfg[key]
+    if not isinstance(section, Mapping):
+        raise ConfigError(f"{key}: must be a mapping, got {type(section).__name__}")
     try:
-        return scour_scene(dict(case))
+        return SCENE_BUILDERS[key](dict(section))
+    except ConfigError:
+        raise
     except (ValueError, TypeError) as e:
-        msg = str(e)
-        key = msg.split(":", 1)[0] if msg.startswith("breakwater.") else "scour"
-        raise ConfigError(f"{key}: {msg}") from None
+        raise ConfigError(f"{key}: {e}") from None
 
 
 def resolve_config(cfg: Mapping, overrides: Iterable[str] = ()) -> dict:
@@ -318,13 +336,12 @@ def resolve_config(cfg: Mapping, overrides: Iterable[str] = ()) -> dict:
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"<root>: a scene config must be a mapping, got {type(cfg).__name__}")
     cfg = apply_overrides(dict(cfg), overrides)
-    if "scour" in cfg:  # a breakwater scour case (config/scour/*.yaml): expand it to its scene
-        cfg = _expand_scour(cfg)
+    cfg = _expand(cfg)  # e.g. a breakwater scour case {scour: ...} (config/scour/*.yaml) to its scene
     schema = scene_schema()
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(cfg), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
     if errors:
-        raise ConfigError("; ".join(_describe(e) for e in errors[:5]))
+        raise ConfigError("; ".join(describe_error(e) for e in errors[:5]))
     cfg = _fill_defaults(schema, copy.deepcopy(cfg), schema)
     _check_semantics(cfg)
     return cfg
