@@ -1,5 +1,5 @@
 # The default study of the Snakemake workflow (Snakefile): the five breakwater scour cases of the
-# scour issue (A, B1, B2, C, D: head difference h and countermeasure; scoursph.breakwater) at a
+# scour issue (A, B1, B2, C, D: head difference h and countermeasure; scoursph.scene.breakwater) at a
 # coarse particle spacing of 0.01 m, 0.5 s of seepage start-up then 2.0 s of overtopping.
 # Run: snakemake --cores 2
 # The study's own resolution (0.005 m) and a spacing convergence sweep: config/study_full.yaml.

@@ -27,8 +27,9 @@ def test_default_layer_covers_the_landside_without_a_width_of_its_own():
     """The default layer is the study's 1 cm only: the shoulder raised by it, the slope covered
     (the mound 1.5 x 1 cm wider at every height), the top's edge where it was, so the overtopping
     jet (the scour defaults' q and z_f, free fall at the critical velocity) lands beyond it."""
-    from scoursph.scene.breakwater import SCOUR_DEFAULTS
-    g, q, zf = 9.81, SCOUR_DEFAULTS["overflow_flux"], SCOUR_DEFAULTS["fall_height"]
+    from scoursph.scene.breakwater import scour_defaults
+    d = scour_defaults()
+    g, q, zf = 9.81, d["overflow_flux"], d["fall_height"]
     x_jet = (g * q) ** (1 / 3) * np.sqrt(2 * zf / g)
     R = g ** -0.25 * q ** 0.5 * zf ** 0.25
     assert R == pytest.approx(0.042, abs=5e-4)                            # the issue's whirlpool scale

@@ -91,7 +91,7 @@ def test_case_runs_stably_and_starts_at_rest():
     ("scour.head=0.2", "scour"),
     ("scour.overflow_flux=-0.01", "scour.overflow_flux"),
     ("scour.startup_end=0.8", "scour.startup_end"),                  # beyond the 0.5 s start-up
-    ("scour.startup_factor=0.5", "permeability.startup.factor"),
+    ("scour.startup_factor=0.5", "scour.startup_factor"),            # the scour-case schema's bound
     ("scour.land_level=0.135", "landside level 0.135 m lies on the lattice line"),  # 0.13 m at 1 cm
 ])
 def test_bad_case_names_the_key(override, key):
@@ -103,3 +103,34 @@ def test_no_overtopping_builds_without_the_jet():
     """overflow_flux = 0: the same scene and phases without the overflow emitter and its weir."""
     sim = scoursph.Simulation(CONFIG / "scour" / "B1.yaml", ["scour.overflow_flux=0"])
     assert set(sim.flow_state()) == {"sea_feed", "sea_weir", "land_weir"}
+
+
+def test_scour_case_schema_documents_every_key():
+    """schemas/scour_case.schema.yaml: every key of the scour section and of its breakwater has a
+    type, a description and a default (x_toe and pile_depth: a default depending on other keys,
+    described); every number a unit and a lower bound."""
+    import jsonschema
+
+    from scoursph.scene.breakwater import scour_case_schema, scour_defaults
+    schema = scour_case_schema()
+    jsonschema.Draft202012Validator.check_schema(schema)
+    computed = {"x_toe", "pile_depth"}
+    for section in (schema, schema["properties"]["breakwater"]):
+        assert "required" in section and section["additionalProperties"] is False
+        for key, p in section["properties"].items():
+            assert p.get("type") and p.get("description"), key
+            if p["type"] in ("number", "integer"):
+                assert p.get("unit") and ("minimum" in p or "exclusiveMinimum" in p), key
+            assert ("default" in p) != (key in computed), key
+            if key in computed:
+                assert "default" in p["description"], key
+    assert scour_defaults()["breakwater"]["countermeasure"] == "none"
+
+
+def test_bad_case_key_is_a_config_error_of_the_cli(tmp_path, capsys):
+    """The command line reports a bad scour key as scenes' errors are: `config error: scour.<key>: ...`."""
+    from scoursph import cli
+    rc = cli.main(["run", str(CONFIG / "scour" / "B1.yaml"), "--out", str(tmp_path), "--set", "scour.head=-0.1"])
+    assert rc == 2
+    assert "config error: scour.head: -0.1 is less than the minimum of 0" in capsys.readouterr().err
+    assert not list(tmp_path.iterdir())

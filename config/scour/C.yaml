@@ -1,7 +1,7 @@
 # Breakwater scour case C (h = 5 cm, landside shoulder widened and raised by a 1 cm soil layer): a caisson on a saturated sand mound, overtopped
 # while a head difference h drives seepage through the mound (the scour issue).  The scene is
-# built by scoursph.breakwater.scour_scene from the keys below; every other dimension is a
-# default of scoursph.breakwater (Breakwater, SCOUR_DEFAULTS) and may be set here or with
+# built by scoursph.scene.breakwater.scour_scene from the keys below; every other key is a
+# default of the scour-case schema (python/scoursph/schemas/scour_case.schema.yaml) and may be set here or with
 # --set scour.<key>=...  Run: python -m scoursph run config/scour/C.yaml
 scour:
   name: scour_C

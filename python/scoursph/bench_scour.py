@@ -19,10 +19,10 @@ from typing import Callable, Sequence
 
 from .bench import _find, _load_average, _machine, timed_advance
 from .bench_soil import _best
-from .scene.breakwater import SCOUR_DEFAULTS
+from .scene.breakwater import scour_defaults
 from .simulation import Simulation, set_threads
 
-CASE_SECONDS = SCOUR_DEFAULTS["seepage_time"] + SCOUR_DEFAULTS["overflow_time"]
+CASE_SECONDS = scour_defaults()["seepage_time"] + scour_defaults()["overflow_time"]
 
 
 def run_scour_bench(case: str = "B1", spacing: float = 0.005, substeps: Sequence[int] = (1, 4),

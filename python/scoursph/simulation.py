@@ -10,7 +10,7 @@ from typing import Callable, Iterable, Mapping
 import numpy as np
 
 from . import _core
-from .scene.config import config_hash, dump_config, load_config, resolve_config
+from .scene.config import config_hash, dump_config, load_config, resolve_config, section
 from .constants import SCREEN, WALL
 from .errors import ConfigError, ScourSphError, SimulationUnstable
 from .reader import BODY_SERIES, bodies_dataset
@@ -114,7 +114,7 @@ class Simulation:
         if probes:
             xy = ffi.new("double[]", [c for q in probes for c in q["at"]])
             self._check(lib.sph_set_probes(self._sim, len(probes), xy))
-        if (cfg.get("output") or {}).get("probe_average"):
+        if section(cfg, "output")["probe_average"]:
             if not probes:
                 raise ConfigError("output.probe_average: true needs probes (the scene has none)")
             self._check(lib.sph_set_probe_average(self._sim, 1))

@@ -7,6 +7,12 @@ seaside berm, the caisson (``caisson_width`` 0.10 m x ``caisson_height`` 0.125 m
 impermeable, resting on the crest) and a ``shoulder`` = 0.06 m landside shoulder ending at the
 shoulder edge.  The mound's seaside toe is at x = ``x_toe``; the floor is y = 0.
 
+Every parameter and its default is in the scour-case schema (schemas/scour_case.schema.yaml,
+the ``breakwater`` section); the scene of a case is built by :func:`scour_scene` from its geometry
+(:func:`scour_solids`: mound, layer, caisson, sheet pile), its water (:func:`scour_water`: the
+two reservoirs, the jet, the feed and the weirs) and its instruments (:func:`scour_instruments`:
+probes and level gauges).
+
 Countermeasures: ``widen_raise`` adds a soil layer ``layer_thickness`` (0.01 m) thick on the
 landside surface: the shoulder is raised by it, and its face runs at 1 : ``slope`` down to the
 floor, parallel to the landside slope and 1.5 cm landward of it, so the mound is widened by
@@ -29,57 +35,78 @@ the middle of the shoulder), CH1 ``probe_dx`` (0.05 m) seaward of CH2, CH3 ``pro
 """
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass, asdict, field
+from typing import Mapping, NamedTuple
 
 import numpy as np
 
 from ..constants import G
 from ..errors import ConfigError
-from .config import register_scene_builder
+from .config import (check_finite, fill_defaults, package_schema, register_scene_builder, schema_errors,
+                     validate)
 
-COUNTERMEASURES = ("none", "widen_raise", "widen_raise_sheetpile")
+
+def scour_case_schema() -> dict:
+    """The JSON Schema of a scour case's ``scour:`` section (schemas/scour_case.schema.yaml)."""
+    return package_schema("scour_case")
+
+
+def scour_defaults() -> dict:
+    """Every key of a scour case at its default (the schema's), as a new dict; ``breakwater``
+    without x_toe and pile_depth, whose defaults depend on other keys."""
+    return fill_defaults(scour_case_schema(), {})
+
+
+def _breakwater_schema() -> dict:
+    return scour_case_schema()["properties"]["breakwater"]
+
+
+def _default(key: str):
+    return _breakwater_schema()["properties"][key].get("default")
+
+
+COUNTERMEASURES = tuple(_breakwater_schema()["properties"]["countermeasure"]["enum"])
 
 
 @dataclass
 class Breakwater:
-    mound_height: float = 0.13      # [m]
-    slope: float = 1.5              # horizontal : vertical of both mound slopes [1]
-    berm: float = 0.05              # seaside berm width on the crest [m]
-    caisson_width: float = 0.10     # [m]
-    caisson_height: float = 0.125   # [m]
-    shoulder: float = 0.06          # landside shoulder width on the crest [m]
-    x_toe: float = 0.3              # seaside toe of the mound [m]
-    countermeasure: str = "none"
-    layer_thickness: float = 0.01   # widen_raise: soil layer on the shoulder [m]
-    layer_widen: float = 0.0        # widen_raise: how far the raised top reaches beyond the edge [m]
-                                    # (module docstring: the result depends on it)
-    pile_thickness: float = 0.012   # sheet pile [m]
-    pile_depth: float | None = None  # below the crest [m]; None: half the mound height
-    probe_dx: float = 0.05          # CH1 seaward of CH2 [m]
-    probe_dy: float = 0.03          # CH3 above CH2 [m]
+    """The geometry; the defaults and bounds of its parameters are the scour-case schema's
+    (``breakwater`` section, units there).  ``x_toe`` None: the scour scene's default at the
+    default spacing (sea_length on the lattice); ``pile_depth`` None: half the mound height."""
+    mound_height: float = _default("mound_height")
+    slope: float = _default("slope")
+    berm: float = _default("berm")
+    caisson_width: float = _default("caisson_width")
+    caisson_height: float = _default("caisson_height")
+    shoulder: float = _default("shoulder")
+    x_toe: float | None = None
+    countermeasure: str = _default("countermeasure")
+    layer_thickness: float = _default("layer_thickness")
+    layer_widen: float = _default("layer_widen")     # (module docstring: the result depends on it)
+    pile_thickness: float = _default("pile_thickness")
+    pile_depth: float | None = None
+    probe_dx: float = _default("probe_dx")
+    probe_dy: float = _default("probe_dy")
     extra: dict = field(default_factory=dict)
 
     def __post_init__(self):
-        for k in ("mound_height", "slope", "berm", "caisson_width", "caisson_height", "shoulder",
-                  "layer_thickness", "pile_thickness", "probe_dx", "probe_dy"):
-            v = getattr(self, k)
-            if not (isinstance(v, (int, float)) and v > 0 and np.isfinite(v)):
-                raise ValueError(f"breakwater.{k}: must be a finite number > 0, got {v!r}")
-        if self.layer_widen < 0:
-            raise ValueError(f"breakwater.layer_widen: must be >= 0, got {self.layer_widen!r}")
-        if self.x_toe < 0:
-            raise ValueError(f"breakwater.x_toe: must be >= 0, got {self.x_toe!r}")
-        if self.countermeasure not in COUNTERMEASURES:
-            raise ValueError(f"breakwater.countermeasure: {self.countermeasure!r} is not one of "
-                             f"{', '.join(COUNTERMEASURES)}")
+        given = {k: v for k, v in self.as_dict().items() if v is not None}
+        errors = schema_errors(_breakwater_schema(), given, ["breakwater"])
+        if errors:
+            raise ConfigError("; ".join(errors[:5]))
+        check_finite(given, ["breakwater"])
+        if self.x_toe is None:
+            d = scour_defaults()
+            self.x_toe = _lattice(d["sea_length"], d["spacing"])
         if self.pile_depth is None:
             self.pile_depth = 0.5 * self.mound_height
-        if not 0 < self.pile_depth <= self.mound_height:
-            raise ValueError(f"breakwater.pile_depth: must lie in (0, mound_height = {self.mound_height}], "
-                             f"got {self.pile_depth!r}")
+        if not self.pile_depth <= self.mound_height:
+            raise ConfigError(f"breakwater.pile_depth: must lie in (0, mound_height = {self.mound_height}], "
+                              f"got {self.pile_depth!r}")
         if self.probe_dy >= 0.5 * self.mound_height:
-            raise ValueError(f"breakwater.probe_dy: CH3 ({self.probe_dy} m above mid-depth) would leave the mound")
+            raise ConfigError(f"breakwater.probe_dy: CH3 ({self.probe_dy} m above mid-depth) would leave the mound")
 
     # -- key positions -----------------------------------------------------------------
     @property
@@ -199,31 +226,20 @@ def draw(bw: Breakwater, path, water_levels: tuple[float, float] | None = None):
 
 
 # -- the scour scene ---------------------------------------------------------------------
-SCOUR_DEFAULTS = dict(
-    spacing=0.01, h_factor=1.2,
-    land_level=0.175,            # landside still-water level [m]
-    head=0.05,                   # head difference h: seaside level = land_level + head [m]
-    overflow_flux=0.015,         # q of the overtopping jet [m2 s-1]
-    fall_height=0.135,           # jet exit height above the shoulder level [m]
-    seepage_time=0.5,            # phase 1: seepage start-up before the overflow starts [s], long
-                                 # enough with the raised start-up permeability below for the
-                                 # issue's steadiness criterion (i_x, i_y change < 5 % over the
-                                 # last 0.2 s; checked by tests/validation/test_scour_trends.py)
-    overflow_time=2.0,           # phase 2: duration of the overtopping [s]
-    startup_factor=5.0,          # phase 1 runs with k x startup_factor until startup_end [s]
-    startup_end=0.25,            # (materials.soil.permeability.startup): the pore pressure settles
-                                 # factor times faster to the same steady head field
-    sea_length=0.15,             # seaside reservoir length beyond the mound toe [m] (= x_toe)
-    land_length=0.2,             # landside basin length beyond the mound toe [m]
-    reservoir_feed=0.002,        # inflow feeding the seaside reservoir, the excess spills [m2 s-1]
-    sound_speed=25.0,            # water c0 [m s-1] (~10 x the jet's impact speed)
-    soil_substeps=4,             # soil substeps per water step (multi-rate stepping, time.soil_substeps):
-                                 # the soil's P-wave limit 0.25 h / c_p (c_p = 94 m/s at E = 10 MPa) is
-                                 # 1 / 3.8 of the water's 0.25 h / c0, so with 4 the water's binds
-    soil=dict(density=2008.0, porosity=0.5, permeability=dict(value=0.1, unit="cm/s"), friction_angle=38.0,
-              cohesion=0.0, dilatancy_angle=0.0, young_modulus=10e6, poisson_ratio=0.3,
-              artificial_viscosity=dict(alpha=0.1, beta=0.1)),
-)
+class Levels(NamedTuple):
+    """The two still-water levels of a scour case [m]: as the lattice holds them (the block
+    surfaces and the weirs' crests, on the lattice line at or below the nominal level) and nominal."""
+    sea: float
+    land: float
+    sea_nominal: float
+    land_nominal: float
+
+
+class Box(NamedTuple):
+    """The scene's domain [0, x_end] x [0, top] [m] and its spacing dx [m]."""
+    x_end: float
+    top: float
+    dx: float
 
 
 def _lattice(v: float, dx: float) -> float:
@@ -237,79 +253,107 @@ def _lattice_floor(v: float, dx: float) -> float:
     return v if abs(v - k * dx) <= 1e-9 * dx else k * dx
 
 
-def scour_scene(case: dict) -> dict:
-    """Scene config (scene.schema.yaml) of a scour case: ``case`` holds ``breakwater`` (the
-    Breakwater parameters) and the run settings of SCOUR_DEFAULTS (any may be given).
-
-    Water: the seaside reservoir is fed by an emitter near the far end and spills over a weir
-    outflow whose crest is the seaside level land_level + head; the landside basin spills over
-    a weir outflow at the far end whose crest is land_level (each level sits above its crest by
-    the small overfall head of what it passes; both levels are taken to the lattice line at or
-    below them, where the blocks' surfaces lie).  The overtopping jet is an emitter just landward
-    of the caisson's landside face, its outlet fall_height above the shoulder, horizontal at the
-    critical velocity of q over a crest, v_c = (g q)^(1/3); it starts after seepage_time.
-    The caisson and a sheet pile are rigid wall blocks; the mound (and the widen-and-raise layer)
-    saturated soil blocks with geostatic effective stress; probes CH1-CH4 as Breakwater.probes;
-    level gauges `sea` and `land` in the reservoir and the basin record the two levels."""
-    spec = {**SCOUR_DEFAULTS, **{k: v for k, v in case.items() if k not in ("breakwater", "name")}}
-    unknown = sorted(set(spec) - set(SCOUR_DEFAULTS))
-    if unknown:
-        raise ValueError(f"scour case: unknown key(s) {', '.join(unknown)} (allowed: breakwater, name, "
-                         f"{', '.join(SCOUR_DEFAULTS)})")
-    soil = {**SCOUR_DEFAULTS["soil"], **case.get("soil", {})}
+def resolve_scour_case(case: Mapping) -> dict:
+    """A scour case's ``scour:`` section validated against its schema (ConfigError naming
+    ``scour.<key>``), with the schema's defaults filled in and the start-up permeability of the
+    soil set: ``soil`` is the default soil with the given soil's keys over it, and, with
+    startup_factor != 1, its permeability gets ``startup`` {factor, end}, the end cut to
+    seepage_time unless startup_end was given (a given end beyond seepage_time is refused)."""
+    schema = scour_case_schema()
+    validate(schema, dict(case), ["scour"])
+    check_finite(dict(case), ["scour"])
+    spec = fill_defaults(schema, copy.deepcopy(dict(case)))
+    soil = {**copy.deepcopy(schema["properties"]["soil"]["default"]), **spec["soil"]}
     if float(spec["startup_factor"]) != 1.0:
         # the raised start-up permeability ends by the overtopping: the default end is cut to a
         # shorter seepage_time, an end given beyond it is refused
         end = float(spec["startup_end"])
         if end > float(spec["seepage_time"]):
             if "startup_end" in case:
-                raise ValueError(f"scour.startup_end: the raised start-up permeability must end by the overtopping "
-                                 f"(seepage_time = {spec['seepage_time']} s), got {end} s")
+                raise ConfigError(f"scour.startup_end: the raised start-up permeability must end by the overtopping "
+                                  f"(seepage_time = {spec['seepage_time']} s), got {end} s")
             end = float(spec["seepage_time"])
         soil["permeability"] = dict(soil["permeability"], startup=dict(factor=float(spec["startup_factor"]), end=end))
+    spec["soil"] = soil
+    return spec
+
+
+def scour_breakwater(spec: Mapping) -> Breakwater:
+    """The Breakwater of a resolved case (x_toe by default sea_length on the lattice)."""
+    bwp = dict(spec["breakwater"])
+    bwp.setdefault("x_toe", _lattice(spec["sea_length"], float(spec["spacing"])))
+    try:
+        return Breakwater(**bwp)
+    except ConfigError as e:
+        raise ConfigError(f"scour.{e}") from None
+
+
+def scour_levels(spec: Mapping, bw: Breakwater) -> Levels:
+    """The seaside level land_level + head and the landside level land_level, nominal and as the
+    lattice holds them.  A block filled up to a level has its surface (top row + dx/2) on the
+    lattice line at or below it, and the weirs' crests sit there too, so the held levels are
+    the start levels (at dx = 0.01 m 0.175 and 0.225 m become 0.17 and 0.22 m; crests at the
+    nominal levels would let each level rise from its start toward its crest)."""
     dx = float(spec["spacing"])
-    if not dx > 0:
-        raise ValueError(f"scour case: spacing must be > 0, got {dx}")
-    bwp = dict(case.get("breakwater", {}))
-    bwp.setdefault("x_toe", _lattice(spec["sea_length"], dx))
-    bw = Breakwater(**bwp)
-    H, g = bw.mound_height, G
+    H = bw.mound_height
     sea, land = spec["land_level"] + spec["head"], spec["land_level"]
     if not H < land <= sea < H + bw.caisson_height:
-        raise ValueError(f"scour case: levels must satisfy mound_height < land_level <= seaside level < caisson top "
-                         f"({H} < {land} <= {sea} < {H + bw.caisson_height})")
-    # the levels as the lattice holds them: a block filled up to a level has its surface (top row
-    # + dx/2) on the lattice line at or below it, and the weirs' crests sit there too, so the
-    # held levels are the start levels (at dx = 0.01 m 0.175 and 0.225 m become 0.17 and 0.22 m;
-    # crests at the nominal levels would let each level rise from its start toward its crest)
-    sea_nominal, land_nominal = sea, land
-    sea, land = _lattice_floor(sea, dx), _lattice_floor(land, dx)
-    if not H < land:
-        raise ValueError(f"scour case: at spacing {dx} m the landside level {land_nominal} m lies on the lattice "
-                         f"line {land} m, not above the mound ({H} m)")
-    x_end = _lattice(bw.x_toe_land + spec["land_length"], dx)
-    top = _lattice(H + bw.caisson_height + 0.06, dx)
+        key = "land_level" if not H < land or not land < H + bw.caisson_height else "head"
+        raise ConfigError(f"scour.{key}: the levels must satisfy mound_height < land_level <= seaside level "
+                          f"(land_level + head) < caisson top ({H} < {land} <= {sea} < {H + bw.caisson_height})")
+    held_sea, held_land = _lattice_floor(sea, dx), _lattice_floor(land, dx)
+    if not H < held_land:
+        raise ConfigError(f"scour.land_level: at spacing {dx} m the landside level {land} m lies on the lattice "
+                          f"line {held_land} m, not above the mound ({H} m)")
+    return Levels(sea=held_sea, land=held_land, sea_nominal=sea, land_nominal=land)
+
+
+def scour_box(spec: Mapping, bw: Breakwater) -> Box:
+    """The domain: land_length beyond the landside toe, 6 cm above the caisson top, on the lattice."""
+    dx = float(spec["spacing"])
+    return Box(x_end=_lattice(bw.x_toe_land + spec["land_length"], dx),
+               top=_lattice(bw.mound_height + bw.caisson_height + 0.06, dx), dx=dx)
+
+
+def scour_solids(bw: Breakwater, lv: Levels) -> list[dict]:
+    """The blocks of soil and walls: the mound (the sheet pile cut out of it) and the
+    widen-and-raise layer, saturated soil with geostatic effective stress below the landside
+    level; the caisson and the sheet pile, rigid wall blocks."""
+    H = bw.mound_height
     mound = bw.mound()
     if bw.sheet_pile() is not None:  # the pile is cut out of the mound (blocks must not overlap)
         p = bw.sheet_pile()
         x0, y0, x1 = p[0, 0], p[0, 1], p[1, 0]
         mound = np.array([[bw.x_toe, 0.0], [bw.x_toe_land, 0.0], [bw.x_edge, H], [x1, H], [x1, y0], [x0, y0],
                           [x0, H], [bw.crest_lo, H]])
-    surface_land = bw.layer()
     blocks = [dict(name="mound", material="soil", shape="polygon", vertices=mound.tolist(), saturated=True,
-                   geostatic=True, water_level=land)]
-    if surface_land is not None:
-        blocks.append(dict(name="layer", material="soil", shape="polygon", vertices=surface_land.tolist(),
-                           saturated=True, geostatic=True, water_level=land))
+                   geostatic=True, water_level=lv.land)]
+    if bw.layer() is not None:
+        blocks.append(dict(name="layer", material="soil", shape="polygon", vertices=bw.layer().tolist(),
+                           saturated=True, geostatic=True, water_level=lv.land))
     blocks.append(dict(name="caisson", material="wall", shape="polygon", vertices=bw.caisson().tolist()))
     if bw.sheet_pile() is not None:
         blocks.append(dict(name="sheet_pile", material="wall", shape="polygon", vertices=bw.sheet_pile().tolist()))
-    # free water: seaside reservoir over the seaside slope and berm up to the caisson
-    blocks.append(dict(name="sea", material="water", shape="polygon", hydrostatic=True,
-                       vertices=[[0.0, 0.0], [bw.x_toe, 0.0], [bw.crest_lo, H], [bw.x_caisson_sea, H],
-                                 [bw.x_caisson_sea, sea], [0.0, sea]]))
-    # landside basin over the shoulder (or the layer) and the landside slope
-    if surface_land is None:
+    return blocks
+
+
+def scour_water(spec: Mapping, bw: Breakwater, lv: Levels, box: Box) -> tuple[list, list, list]:
+    """(water blocks, emitters, outflows) of a case.
+
+    The seaside reservoir over the seaside slope and berm up to the caisson is fed by an emitter
+    near the far end and spills over a weir outflow whose crest is the seaside level; the
+    landside basin over the shoulder (or the layer) and the landside slope spills over a weir
+    outflow at the far end whose crest is the landside level (each level sits above its crest
+    by the small overfall head of what it passes).  The overtopping jet is an emitter just
+    landward of the caisson's landside face, its outlet fall_height above the shoulder,
+    horizontal at the critical velocity of q over a crest, v_c = (g q)^(1/3); it starts after
+    seepage_time (overflow_flux = 0: no jet)."""
+    H, dx, x_end, top = bw.mound_height, box.dx, box.x_end, box.top
+    sea, land = lv.sea, lv.land
+    blocks = [dict(name="sea", material="water", shape="polygon", hydrostatic=True,
+                   vertices=[[0.0, 0.0], [bw.x_toe, 0.0], [bw.crest_lo, H], [bw.x_caisson_sea, H],
+                             [bw.x_caisson_sea, sea], [0.0, sea]])]
+    if bw.layer() is None:
         land_poly = [[bw.x_caisson_land, H], [bw.x_edge, H], [bw.x_toe_land, 0.0], [x_end, 0.0], [x_end, land],
                      [bw.x_caisson_land, land]]
     else:
@@ -320,16 +364,14 @@ def scour_scene(case: dict) -> dict:
                      [bw.x_caisson_land, land]]
     blocks.append(dict(name="land", material="water", shape="polygon", hydrostatic=True, vertices=land_poly))
     q = float(spec["overflow_flux"])
-    if not (q >= 0 and np.isfinite(q)):
-        raise ValueError(f"scour.overflow_flux: must be a finite number >= 0 (0: no overtopping), got {q!r}")
     emitters = []  # the jet first, then the reservoir feed
     if q > 0:  # q = 0: the same phases without the jet (the mound under seepage alone)
-        v_c = (g * q) ** (1.0 / 3.0)                   # critical velocity over a crest
+        v_c = (G * q) ** (1.0 / 3.0)                   # critical velocity over a crest
         n_sites = max(1, round(q / (v_c * dx)))
         jet_y = H + bw.caisson_height + 0.5 * n_sites * dx
         if abs((jet_y - H) - spec["fall_height"]) > 2 * dx + 0.5 * n_sites * dx:
-            raise ValueError(f"scour case: fall_height {spec['fall_height']} m does not fit the caisson top "
-                             f"({H + bw.caisson_height - H} m above the shoulder)")
+            raise ConfigError(f"scour.fall_height: {spec['fall_height']} m does not fit the caisson top "
+                              f"({H + bw.caisson_height - H} m above the shoulder)")
         emitters.append(dict(name="overflow", position=[bw.x_caisson_land + dx, jet_y], velocity=[v_c, 0.0],
                              flux=q, start=float(spec["seepage_time"])))
     emitters.append(dict(name="sea_feed", position=[2 * dx, sea + 0.03], velocity=[0.0, -0.3],
@@ -340,40 +382,66 @@ def scour_scene(case: dict) -> dict:
     # its start over the whole run): a second box with its crest 0.75 y_c lower takes over when
     # the overtopping starts, so the landside level stays near land_level in both phases (that
     # crest is set from the nominal land_level, the level the calibration used)
-    y_c = 0.75 * (q * q / g) ** (1.0 / 3.0)
+    y_c = 0.75 * (q * q / G) ** (1.0 / 3.0)
     outflows = [
         dict(name="sea_weir", lo=[6 * dx, sea], hi=[bw.x_toe - 2 * dx, top]),
         dict(name="land_weir", lo=[x_end - 6 * dx, land], hi=[x_end, top]),
     ]
     if q > 0:
-        outflows.append(dict(name="land_weir_overflow", lo=[x_end - 6 * dx, land_nominal - y_c], hi=[x_end, top],
+        outflows.append(dict(name="land_weir_overflow", lo=[x_end - 6 * dx, lv.land_nominal - y_c], hi=[x_end, top],
                              start=float(spec["seepage_time"])))
+    return blocks, emitters, outflows
+
+
+def scour_instruments(bw: Breakwater, lv: Levels, box: Box) -> tuple[list, list]:
+    """(probes, gauges): probes CH1-CH4 as Breakwater.probes; level gauges ``sea`` and ``land``
+    of the two held levels (their difference is the head difference h), in the middle of the
+    seaside reservoir and of the landside basin beyond the weirs' reach."""
+    dx = box.dx
     probes = [dict(name=k, at=list(v)) for k, v in bw.probes().items()]
-    # level gauges of the two held levels (their difference is the head difference h), in the
-    # middle of the seaside reservoir and of the landside basin beyond the weirs' reach
-    g_lo, g_hi = land - 0.05, top - dx
+    g_lo, g_hi = lv.land - 0.05, box.top - dx
     gauges = [dict(name="sea", x=_lattice(0.5 * bw.x_toe, dx) + 0.5 * dx, y=[g_lo, g_hi]),
-              dict(name="land", x=_lattice(0.5 * (bw.x_toe_land + x_end - 6 * dx), dx) + 0.5 * dx, y=[g_lo, g_hi])]
-    name = case.get("name", "scour")
+              dict(name="land", x=_lattice(0.5 * (bw.x_toe_land + box.x_end - 6 * dx), dx) + 0.5 * dx, y=[g_lo, g_hi])]
+    return probes, gauges
+
+
+def scour_scene(case: Mapping) -> dict:
+    """Scene config (scene.schema.yaml) of a scour case: ``case`` is the ``scour:`` section
+    (schemas/scour_case.schema.yaml: the run settings and ``breakwater``, the Breakwater
+    parameters; any may be given, the others take the schema's defaults).
+
+    The blocks are the solids (scour_solids) then the water (scour_water); emitters and
+    outflows from scour_water, probes and gauges from scour_instruments; ``metadata.scour``
+    records the case for the measurement (scour.scour_dataset).  A bad case raises ConfigError
+    naming ``scour.<key>``."""
+    spec = resolve_scour_case(case)
+    dx = float(spec["spacing"])
+    bw = scour_breakwater(spec)
+    lv = scour_levels(spec, bw)
+    box = scour_box(spec, bw)
+    water, emitters, outflows = scour_water(spec, bw, lv, box)
+    probes, gauges = scour_instruments(bw, lv, box)
+    surface_land = bw.layer()
+    name = spec["name"]
     metadata = dict(scour=dict(
         case=name, head=float(spec["head"]), spacing=dx, countermeasure=bw.countermeasure,
         overflow_start=float(spec["seepage_time"]), overflow_time=float(spec["overflow_time"]),
-        overflow_flux=q, fall_height=float(spec["fall_height"]), land_level=land, sea_level=sea,
-        land_level_nominal=land_nominal, sea_level_nominal=sea_nominal,
+        overflow_flux=float(spec["overflow_flux"]), fall_height=float(spec["fall_height"]), land_level=lv.land,
+        sea_level=lv.sea, land_level_nominal=lv.land_nominal, sea_level_nominal=lv.sea_nominal,
         x_caisson=bw.x_caisson_land, x_edge=bw.x_edge_effective, z0=bw.shoulder_level(),
         x_profile=[bw.x_toe, float(surface_land[:, 0].max()) if surface_land is not None else bw.x_toe_land],
         breakwater=bw.as_dict(), probes={k: list(v) for k, v in bw.probes().items()}))
     return dict(
         name=name,
         metadata=metadata,
-        domain=dict(lo=[0.0, 0.0], hi=[x_end, top]),
+        domain=dict(lo=[0.0, 0.0], hi=[box.x_end, box.top]),
         particles=dict(spacing=dx, h_factor=float(spec["h_factor"])),
-        gravity=[0.0, -g],
+        gravity=[0.0, -G],
         materials=dict(
             water=dict(density=1000.0, sound_speed=float(spec["sound_speed"]), xsph=0.01,
                        artificial_viscosity=dict(alpha=0.1, beta=0.0)),
-            soil=soil),
-        blocks=blocks,
+            soil=spec["soil"]),
+        blocks=scour_solids(bw, lv) + water,
         emitters=emitters,
         outflows=outflows,
         probes=probes,
@@ -386,14 +454,4 @@ def scour_scene(case: dict) -> dict:
     )
 
 
-def _build_scour_case(case: dict) -> dict:
-    """The registered builder of a config {scour: case} (config.register_scene_builder)."""
-    try:
-        return scour_scene(case)
-    except (ValueError, TypeError) as e:
-        msg = str(e)
-        key = msg.split(":", 1)[0] if msg.startswith("breakwater.") else "scour"
-        raise ConfigError(f"{key}: {msg}") from None
-
-
-register_scene_builder("scour", _build_scour_case)
+register_scene_builder("scour", scour_scene)

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .config import has_water, is_seepage
+from .config import has_water, is_seepage, schema_defaults, section
 from ..constants import (DENSITY_CONTINUITY, DENSITY_SUMMATION, FLUID, SCREEN, SIDE_FREE_SLIP, SIDE_OPEN,
                         SIDE_PERIODIC, SOIL, WALL, WALL_REPULSIVE)
 from ..errors import ConfigError
@@ -215,7 +215,7 @@ def soil_particle_density(cfg) -> float:
 def _weight_density(cfg, block) -> float:
     """Density whose weight the skeleton carries: buoyant rho_sat - rho_w in a saturated block,
     the dry rho_sat - n rho_w in a dry block of a seepage scene, else rho_s."""
-    if block.get("saturated"):
+    if block["saturated"]:
         return cfg["materials"]["soil"]["density"] - cfg["materials"]["water"]["density"]
     return soil_particle_density(cfg)
 
@@ -228,7 +228,7 @@ def soil_initial_stress(cfg, block, poly, py) -> np.ndarray:
     out = np.zeros((len(py), 4))
     if "initial_stress" in block:
         out[:] = block["initial_stress"]
-    elif block.get("geostatic"):
+    elif block["geostatic"]:
         k0 = m.get("k0", 1.0 - math.sin(math.radians(m["friction_angle"])))
         syy = -_weight_density(cfg, block) * (-cfg["gravity"][1]) * (poly[:, 1].max() - py)
         out[:, 0] = k0 * syy
@@ -265,7 +265,7 @@ def _add_water(cfg, ps: ParticleSet, block, poly, px, py, vel, c0, msum):
     dx = cfg["particles"]["spacing"]
     gy = cfg["gravity"][1]
     rho = np.full(px.shape, float(w["density"]))
-    if block.get("hydrostatic", True) and gy < 0:
+    if block["hydrostatic"] and gy < 0:
         depth = np.maximum(_water_level(cfg, block, poly, py) - py, 0.0)
         rho = _tait_density(w["density"] * (-gy) * depth, w["density"], c0, w["gamma"])
     ps.add(px, py, vel[0], vel[1], rho, rho * dx * dx / msum, FLUID)
@@ -307,7 +307,7 @@ def _fill_blocks(cfg, ps: ParticleSet, c0: float):
             nx, ny, d = _edge_normals(poly, px, py)
             kind = SCREEN if b["material"] == "screen" else WALL
             ps.add(px, py, vel[0], vel[1], rho0, rho0 * dx * dx / msum, kind, nx, ny, d)
-        if b.get("saturated"):
+        if b["saturated"]:
             _add_water(cfg, ps, b, poly, px, py, vel, c0, msum)
     return owner
 
@@ -363,14 +363,14 @@ def flow_specs(cfg) -> tuple[list[dict], list[dict]]:
         emitters.append(dict(name=e["name"], x0=cx - half * tx, y0=cy - half * ty, x1=cx + half * tx,
                              y1=cy + half * ty, vx=vx, vy=vy, rho=w["density"],
                              mass=w["density"] * dx * dx / _mass_scale(cfg), sites=n, flux=n * dx * speed,
-                             start=float(e.get("start", 0.0))))
+                             start=float(e["start"])))
         lo, hi = cfg["domain"]["lo"], cfg["domain"]["hi"]
         for px, py in ((emitters[-1]["x0"], emitters[-1]["y0"]), (emitters[-1]["x1"], emitters[-1]["y1"])):
             if not (lo[0] <= px <= hi[0] and lo[1] <= py <= hi[1]):
                 raise ConfigError(f"emitters[{k}].position: the inlet segment reaches ({px:g}, {py:g}), outside "
                                   f"the domain ({where})")
     # outflow boxes are checked with the config (config.py: non-empty, inside the domain)
-    outflows = [dict(name=o["name"], lo=list(o["lo"]), hi=list(o["hi"]), start=float(o.get("start", 0.0)))
+    outflows = [dict(name=o["name"], lo=list(o["lo"]), hi=list(o["hi"]), start=float(o["start"]))
                 for o in cfg.get("outflows", [])]
     return emitters, outflows
 
@@ -465,10 +465,10 @@ def is_closed(cfg) -> bool:
 def build_scene(cfg) -> tuple[dict, dict]:
     """Engine parameters and particle arrays of a resolved config."""
     dx = cfg["particles"]["spacing"]
-    if cfg["time"].get("soil_substeps", 1) > 1 and cfg.get("bodies"):
+    if cfg["time"]["soil_substeps"] > 1 and cfg.get("bodies"):
         raise ConfigError(f"time.soil_substeps: {cfg['time']['soil_substeps']} substeps with rigid bodies are not "
                           "implemented (the substeps do not move the bodies' wall particles)")
-    if cfg["time"].get("soil_substeps", 1) > 1 and not is_seepage(cfg):
+    if cfg["time"]["soil_substeps"] > 1 and not is_seepage(cfg):
         raise ConfigError(f"time.soil_substeps: {cfg['time']['soil_substeps']} substeps need a scene with water "
                           "and soil (seepage); a scene of one phase has one time-step limit")
     w = _water(cfg)
@@ -482,23 +482,25 @@ def build_scene(cfg) -> tuple[dict, dict]:
         raise ConfigError("blocks: the scene has no water or soil block")
     g = list(cfg["gravity"])
     bf = cfg.get("body_force", [0.0, 0.0])
-    av = w.get("artificial_viscosity", {"alpha": 0.1, "beta": 0.0})
-    rep = cfg.get("repulsive", {})
+    # optional sections the config may lack: their schema defaults (config.section)
+    av = (w["artificial_viscosity"] if "artificial_viscosity" in w
+          else schema_defaults("materials.water.artificial_viscosity"))
+    rep, stop = section(cfg, "repulsive"), section(cfg, "stop")
     walls = cfg["walls"]
     params = dict(
         dim=2, dx=dx, h=cfg["particles"]["h_factor"] * dx, rho0=w["density"], c0=c0, gamma=w["gamma"],
         p_background=w["background_pressure"], nu=w["viscosity"], av_alpha=av["alpha"], av_beta=av["beta"],
         xsph_eps=w["xsph"], gravity=[g[0] + bf[0], g[1] + bf[1], 0.0],
         density_mode=DENSITY_CODE[cfg["density"]], cfl=cfg["time"]["cfl"], dt_fixed=cfg["time"].get("dt", 0.0),
-        soil_substeps=cfg["time"].get("soil_substeps", 1),
+        soil_substeps=cfg["time"]["soil_substeps"],
         domain_lo=list(cfg["domain"]["lo"]) + [0.0], domain_hi=list(cfg["domain"]["hi"]) + [1.0],
         side_lo=[SIDE_CODE[walls["left"]["type"]], SIDE_CODE[walls["bottom"]["type"]], 0],
         side_hi=[SIDE_CODE[walls["right"]["type"]], SIDE_CODE[walls["top"]["type"]], 0],
-        repulsive_d=rep.get("strength", 0.0), repulsive_r0=rep.get("r0", 0.0),
-        repulsive_n1=rep.get("exponents", [12, 6])[0], repulsive_n2=rep.get("exponents", [12, 6])[1],
-        wall_beta_max=cfg.get("no_slip_walls", {}).get("beta_max", 1.5),
-        max_density_error=cfg.get("stop", {}).get("max_density_error", 0.1),
-        max_energy_gain=cfg.get("stop", {}).get("max_energy_gain", 0.05) if is_closed(cfg) else 0.0,
+        repulsive_d=rep.get("strength", 0.0), repulsive_r0=rep.get("r0", 0.0),   # 0: the engine's (0.025 c0^2, dx)
+        repulsive_n1=rep["exponents"][0], repulsive_n2=rep["exponents"][1],
+        wall_beta_max=section(cfg, "no_slip_walls")["beta_max"],
+        max_density_error=stop["max_density_error"],
+        max_energy_gain=stop["max_energy_gain"] if is_closed(cfg) else 0.0,
         reorder_every=cfg["particles"]["reorder_every"],
         n_bodies=len(cfg.get("bodies", [])),
         n_emitters=len(cfg.get("emitters", [])),

@@ -8,6 +8,7 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
+import math
 import re
 from importlib import resources
 from pathlib import Path
@@ -18,7 +19,7 @@ import yaml
 
 from ..errors import ConfigError
 
-_SCHEMA = None
+_SCHEMAS: dict[str, dict] = {}
 
 
 class YamlLoader(yaml.SafeLoader):
@@ -36,13 +37,16 @@ def yaml_load(text: str):
     return yaml.load(text, Loader=YamlLoader)
 
 
+def package_schema(name: str) -> dict:
+    """The JSON Schema ``schemas/<name>.schema.yaml`` of the package (read once; do not modify it)."""
+    if name not in _SCHEMAS:
+        _SCHEMAS[name] = yaml_load(resources.files("scoursph").joinpath(f"schemas/{name}.schema.yaml").read_text())
+    return _SCHEMAS[name]
+
+
 def scene_schema() -> dict:
     """The JSON Schema of a scene (``schemas/scene.schema.yaml``)."""
-    global _SCHEMA
-    if _SCHEMA is None:
-        text = resources.files("scoursph").joinpath("schemas/scene.schema.yaml").read_text()
-        _SCHEMA = yaml.safe_load(text)
-    return _SCHEMA
+    return package_schema("scene")
 
 
 def dotted_key(path: Iterable) -> str:
@@ -53,9 +57,10 @@ def dotted_key(path: Iterable) -> str:
     return "".join(parts) or "<root>"
 
 
-def describe_error(err: jsonschema.ValidationError) -> str:
-    """A schema violation as ``dotted.key: what is wrong``."""
-    path = list(err.absolute_path)
+def describe_error(err: jsonschema.ValidationError, prefix: Iterable = ()) -> str:
+    """A schema violation as ``dotted.key: what is wrong`` (the key behind ``prefix``, the path
+    of the validated section in its config)."""
+    path = list(prefix) + list(err.absolute_path)
     if err.validator == "additionalProperties":
         allowed = sorted(err.schema.get("properties", {}))
         extra = sorted(set(err.instance) - set(allowed))
@@ -68,19 +73,73 @@ def describe_error(err: jsonschema.ValidationError) -> str:
     return f"{dotted_key(path)}: {err.message}"
 
 
-def _fill_defaults(schema: Mapping, node: Any, root: Mapping) -> Any:
-    """Insert schema defaults into dicts (recursively, following $ref)."""
+def schema_errors(schema: Mapping, instance: Any, prefix: Iterable = ()) -> list[str]:
+    """Every violation of ``schema`` by ``instance`` (a config section at the path ``prefix``),
+    shallowest first, each as ``dotted.key: what is wrong``."""
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(instance),
+                    key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
+    return [describe_error(e, prefix) for e in errors]
+
+
+def validate(schema: Mapping, instance: Any, prefix: Iterable = ()) -> None:
+    """Raise ConfigError with the first five violations of ``schema`` (see schema_errors)."""
+    errors = schema_errors(schema, instance, prefix)
+    if errors:
+        raise ConfigError("; ".join(errors[:5]))
+
+
+def check_finite(node: Any, prefix: Iterable = ()) -> None:
+    """Raise ConfigError naming the first number in ``node`` that is NaN or infinite."""
+    if isinstance(node, float) and not math.isfinite(node):
+        raise ConfigError(f"{dotted_key(prefix)}: must be a finite number, got {node!r}")
+    items = node.items() if isinstance(node, Mapping) else enumerate(node) if isinstance(node, list) else ()
+    for k, v in items:
+        check_finite(v, [*prefix, k])
+
+
+def _resolve_ref(schema: Mapping, root: Mapping) -> Mapping:
     if "$ref" in schema:
         ref = schema["$ref"].split("/")[-1]
         schema = {**root["$defs"][ref], **{k: v for k, v in schema.items() if k != "$ref"}}
+    return schema
+
+
+def fill_defaults(schema: Mapping, node: Any, root: Mapping | None = None) -> Any:
+    """Insert the schema's defaults into the dicts of ``node`` (recursively, following $ref
+    into ``root``, the whole schema, by default ``schema``); returns the node."""
+    root = schema if root is None else root
+    schema = _resolve_ref(schema, root)
     if isinstance(node, dict):
         for k, sub in schema.get("properties", {}).items():
             if k not in node and "default" in sub:
                 node[k] = copy.deepcopy(sub["default"])
             if k in node:
-                node[k] = _fill_defaults(sub, node[k], root)
+                node[k] = fill_defaults(sub, node[k], root)
     elif isinstance(node, list) and isinstance(schema.get("items"), dict):
-        return [_fill_defaults(schema["items"], v, root) for v in node]
+        return [fill_defaults(schema["items"], v, root) for v in node]
+    return node
+
+
+def schema_defaults(key: str, schema: Mapping | None = None) -> dict:
+    """The defaults of the section at the dotted ``key`` (e.g. ``stop``, ``materials.water.
+    artificial_viscosity``) of a scene (or of ``schema``): what a config that has the section
+    but none of its keys gets.  Read where the resolved config may lack the section itself."""
+    root = scene_schema() if schema is None else schema
+    node = root
+    for part in key.split("."):
+        node = _resolve_ref(node, root).get("properties", {})[part]
+    return fill_defaults(node, {}, root)
+
+
+def section(cfg: Mapping, key: str) -> Mapping:
+    """The section at the dotted ``key`` of a resolved scene config (its schema defaults
+    filled), or its defaults (schema_defaults) when the config has no such section."""
+    node = cfg
+    for part in key.split("."):
+        if not isinstance(node, Mapping) or part not in node:
+            return schema_defaults(key)
+        node = node[part]
     return node
 
 
@@ -190,7 +249,7 @@ def _check_semantics(cfg: dict) -> None:
 
 def has_water(cfg: Mapping) -> bool:
     """Water blocks, or saturated soil / screen blocks (their pore water)."""
-    return any(b["material"] == "water" or b.get("saturated") for b in cfg["blocks"])
+    return any(b["material"] == "water" or b["saturated"] for b in cfg["blocks"])
 
 
 def is_seepage(cfg: Mapping) -> bool:
@@ -214,10 +273,10 @@ def _check_seepage(cfg: dict) -> None:
         if b["material"] == "screen" and not seep:
             raise ConfigError(f"blocks[{i}].material: a screen holds soil back and lets water through; "
                               f"the scene needs soil and water ({b['name']})")
-        if b.get("saturated") and b["material"] not in ("soil", "screen"):
+        if b["saturated"] and b["material"] not in ("soil", "screen"):
             raise ConfigError(f"blocks[{i}].saturated: only soil and screen blocks take saturated "
                               f"({b['name']} is {b['material']})")
-        if "water_level" in b and not (b["material"] == "water" or b.get("saturated")):
+        if "water_level" in b and not (b["material"] == "water" or b["saturated"]):
             raise ConfigError(f"blocks[{i}].water_level: only water and saturated blocks take water_level")
     if not seep and "porosity" in cfg.get("output", {}).get("fields", []):
         raise ConfigError("output.fields: porosity exists only in scenes with soil and water")
@@ -249,9 +308,9 @@ def _check_soil(cfg: dict) -> None:
         for k in ("geostatic", "initial_stress"):
             if b["material"] != "soil" and b.get(k):
                 raise ConfigError(f"blocks[{i}].{k}: only soil blocks take {k} ({b['name']} is {b['material']})")
-        if b.get("geostatic") and "initial_stress" in b:
+        if b["geostatic"] and "initial_stress" in b:
             raise ConfigError(f"blocks[{i}].initial_stress: give geostatic or initial_stress, not both")
-        if b.get("geostatic") and not cfg["gravity"][1] < 0:
+        if b["geostatic"] and not cfg["gravity"][1] < 0:
             raise ConfigError(f"blocks[{i}].geostatic: the geostatic stress needs gravity with g_y < 0")
     soil_fields = {"sxx", "syy", "szz", "sxy", "gamma_max"}
     bad = sorted(soil_fields & set(cfg.get("output", {}).get("fields", []))) if "soil" not in kinds else []
@@ -338,11 +397,8 @@ def resolve_config(cfg: Mapping, overrides: Iterable[str] = ()) -> dict:
     cfg = apply_overrides(dict(cfg), overrides)
     cfg = _expand(cfg)  # e.g. a breakwater scour case {scour: ...} (config/scour/*.yaml) to its scene
     schema = scene_schema()
-    validator = jsonschema.Draft202012Validator(schema)
-    errors = sorted(validator.iter_errors(cfg), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
-    if errors:
-        raise ConfigError("; ".join(describe_error(e) for e in errors[:5]))
-    cfg = _fill_defaults(schema, copy.deepcopy(cfg), schema)
+    validate(schema, cfg)
+    cfg = fill_defaults(schema, copy.deepcopy(cfg))
     _check_semantics(cfg)
     return cfg
 

@@ -1,0 +1,1 @@
+../../python/scoursph/schemas/scour_case.schema.yaml
