@@ -13,7 +13,7 @@ import pytest
 
 os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
-from scoursph.simulation import set_threads  # noqa: E402
+from scoursph.engine.simulation import set_threads  # noqa: E402
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 

@@ -13,7 +13,7 @@ import yaml
 
 import scoursph
 from scoursph.errors import ConfigError
-from scoursph.simulation import F64_FIELDS, I32_FIELDS
+from scoursph.engine.simulation import F64_FIELDS, I32_FIELDS
 
 from scenes import DAM_BREAK_YAML, REPO, h5_frames as frames
 

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import scoursph
-from scoursph.simulation import set_threads
+from scoursph.engine.simulation import set_threads
 
 from scenes import DAM_BREAK_YAML, box_scene, footing_scene
 

@@ -5,7 +5,7 @@ import pytest
 
 import scoursph
 from scoursph import ConfigError
-from scoursph.simulation import set_threads
+from scoursph.engine.simulation import set_threads
 
 from scenes import box_scene
 

@@ -10,7 +10,7 @@ import pytest
 import scoursph
 from scoursph import ConfigError
 from scoursph import _core
-from scoursph.simulation import set_threads
+from scoursph.engine.simulation import set_threads
 
 from scenes import box_scene, shear_scene, soil_column
 

@@ -14,8 +14,8 @@ if "OMP_WAIT_POLICY" not in _os.environ and "GOMP_SPINCOUNT" not in _os.environ:
 _os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 from .errors import ScourSphError, ConfigError, SimulationUnstable
 from .scene.config import load_config, resolve_config
-from .simulation import Simulation
-from .reader import open_run
+from .engine.simulation import Simulation
+from .engine.reader import open_run
 
 __all__ = ["ScourSphError", "ConfigError", "SimulationUnstable", "load_config", "resolve_config",
            "Simulation", "open_run"]

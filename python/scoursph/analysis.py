@@ -14,7 +14,7 @@ from typing import Mapping
 import numpy as np
 
 from .constants import FLUID
-from .reader import Run, open_run
+from .engine.reader import Run, open_run
 
 
 def front_position(x: np.ndarray, kind: np.ndarray) -> float:

@@ -35,7 +35,7 @@ from pathlib import Path
 import numpy as np
 
 from .scene.config import load_config
-from .simulation import Simulation
+from .engine.simulation import Simulation
 
 REPO = Path(__file__).resolve().parents[2]
 CONFIG = REPO / "config" / "validation"

@@ -26,7 +26,7 @@ from .analysis import dambreak_scales, front_error, front_position, load_front_r
 from .scene.config import load_config
 from .constants import FLUID, SCREEN, SOIL, WALL
 from .errors import SimulationUnstable
-from .simulation import Simulation, set_threads
+from .engine.simulation import Simulation, set_threads
 
 SIZES = (3600, 14400, 57600)
 SEEPAGE_SPACINGS = (0.01, 0.005)   # coupled Darcy permeameter (config/validation/seepage_darcy.yaml)

@@ -55,7 +55,7 @@ from .bench import _find, _load_average, _machine, full_run, seepage_run
 from .errors import SimulationUnstable
 from .kernel import shepard
 from .plots import observed_order
-from .simulation import Simulation, set_threads
+from .engine.simulation import Simulation, set_threads
 
 THREADS = 2
 COUETTE_TIMES = (0.0225, 0.045, 0.1125, 0.225, 0.6)  # [s], as tests/validation/test_couette_poiseuille.py

@@ -20,7 +20,7 @@ from typing import Callable, Sequence
 from .bench import _find, _load_average, _machine, timed_advance
 from .bench_soil import _best
 from .scene.breakwater import scour_defaults
-from .simulation import Simulation, set_threads
+from .engine.simulation import Simulation, set_threads
 
 CASE_SECONDS = scour_defaults()["seepage_time"] + scour_defaults()["overflow_time"]
 

@@ -27,7 +27,7 @@ from .analysis import dambreak_scales, deposit_front
 from .scene.config import load_config
 from .constants import SOIL
 from .errors import SimulationUnstable
-from .simulation import Simulation, set_threads
+from .engine.simulation import Simulation, set_threads
 
 SPACINGS = (0.0025, 0.00125)
 

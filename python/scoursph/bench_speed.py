@@ -16,7 +16,7 @@ from typing import Callable, Sequence
 
 from .bench import _find, _load_average, _machine, write_json
 from .errors import SimulationUnstable
-from .simulation import Simulation, set_threads
+from .engine.simulation import Simulation, set_threads
 
 WARMUP = 10
 SCENES = {"water": "config/dam_break.yaml", "soil": "config/validation/granular_collapse.yaml",

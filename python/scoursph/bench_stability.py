@@ -27,7 +27,7 @@ import numpy as np
 from .bench import _find, _load_average, _machine
 from .constants import FLUID, SOIL
 from .errors import ConfigError, SimulationUnstable
-from .simulation import Simulation, set_threads
+from .engine.simulation import Simulation, set_threads
 
 SAMPLE = 0.05        # [s] between independent checks
 ENERGY_TOL = 0.05    # [1] allowed gain of E_k + E_p, fraction of the initial E_p above the floor

@@ -98,7 +98,7 @@ def cmd_run(args) -> int:
 
 def _run(args):
     """Run one scene; returns (exit code, simulation or None, status, message)."""
-    from .simulation import Simulation
+    from .engine.simulation import Simulation
 
     args.t0 = time.perf_counter()
     try:

@@ -26,7 +26,7 @@ import xarray as xr
 
 from .analysis import dambreak_scales, front_error, front_position, load_front_reference
 from .scene.config import config_hash
-from .reader import open_run
+from .engine.reader import open_run
 from .study import AXES, axis_attrs
 
 STATUS_OK = "completed"

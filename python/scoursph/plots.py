@@ -14,7 +14,7 @@ import numpy as np
 from . import reference
 from .constants import FLUID, G, SOIL, WALL
 from .analysis import dambreak_front, dambreak_scales, front_error, load_front_reference
-from .reader import open_run
+from .engine.reader import open_run
 
 
 def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike | None,

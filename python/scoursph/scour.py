@@ -133,7 +133,7 @@ def scour_dataset(h5, bed_neighbours=3):
 
     import xarray as xr
 
-    from .reader import open_run
+    from .engine.reader import open_run
 
     run = open_run(h5)
     meta = (run.config.get("metadata") or {}).get("scour")

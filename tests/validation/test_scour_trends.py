@@ -24,7 +24,7 @@ import numpy as np
 import pytest
 
 from scoursph.scene.breakwater import Breakwater
-from scoursph.reader import open_run
+from scoursph.engine.reader import open_run
 
 from .scour_runs import run_cases, start_up_mean
 

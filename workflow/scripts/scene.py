@@ -2,7 +2,7 @@
 import sys
 
 from scoursph.errors import ConfigError
-from scoursph.simulation import Simulation
+from scoursph.engine.simulation import Simulation
 from scoursph.study import Study
 
 log = sys.stderr = open(snakemake.log[0], "w")  # the traceback of a failure goes to the log too

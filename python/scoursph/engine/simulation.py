@@ -9,12 +9,12 @@ from typing import Callable, Iterable, Mapping
 
 import numpy as np
 
-from . import _core
-from .scene.config import config_hash, dump_config, load_config, resolve_config, section
-from .constants import SCREEN, WALL
-from .errors import ConfigError, ScourSphError, SimulationUnstable
+from .. import _core
+from ..constants import SCREEN, WALL
+from ..errors import ConfigError, ScourSphError, SimulationUnstable
+from ..scene.builder import body_specs, build_scene, flow_specs
+from ..scene.config import config_hash, dump_config, load_config, resolve_config, section
 from .reader import BODY_SERIES, bodies_dataset
-from .scene.builder import body_specs, build_scene, flow_specs
 
 ffi, lib = _core.ffi, _core.lib
 
