@@ -29,7 +29,7 @@ setup:
 
 demo: setup
 	$(PY) -m scoursph run config/dam_break.yaml --out $(DEMO_OUT)
-	$(PY) -m scoursph.plots $(DEMO_OUT)/dam_break.h5 $(DEMO_OUT)/front.png
+	$(PY) -m scoursph.study.plots $(DEMO_OUT)/dam_break.h5 $(DEMO_OUT)/front.png
 
 test: setup
 	$(PY) -m pytest -q tests

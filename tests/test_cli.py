@@ -12,7 +12,7 @@ import yaml
 
 import scoursph
 from scoursph import analysis, bench, cli, reference
-from scoursph.plots import plot_dambreak_front
+from scoursph.study.plots import plot_dambreak_front
 
 from scenes import DAM_BREAK_YAML, REPO, tank_scene
 

@@ -4,7 +4,7 @@ import csv
 
 import xarray as xr
 
-from scoursph.report import write_markdown_report
+from scoursph.study.report import write_markdown_report
 
 
 def test_report_shows_cm_three_figures_and_resolution(tmp_path):

@@ -7,8 +7,8 @@ import pytest
 import xarray as xr
 
 from scoursph.errors import ConfigError
-from scoursph.measure import reduce_cases, summary_table, write_netcdf
-from scoursph.study import Study, case_id, design_cases
+from scoursph.study.reduce import reduce_cases, summary_table, write_netcdf
+from scoursph.study.design import Study, case_id, design_cases
 
 from scenes import REPO
 
@@ -96,7 +96,7 @@ def _scour_study(measure: dict) -> dict:
         "unknown_quantity"])
 def test_measure_keys_belong_to_their_quantity(cfg, key):
     """The measure section takes the keys of its quantity only; each error names the key."""
-    from scoursph.study import config_errors
+    from scoursph.study.design import config_errors
     msg = config_errors(cfg)
     assert msg.startswith(key + ":"), msg
 
@@ -105,7 +105,7 @@ def test_measure_sections_of_both_quantities_are_valid():
     import jsonschema
     import yaml
 
-    from scoursph.study import study_schema_text
+    from scoursph.study.design import study_schema_text
     valid = jsonschema.Draft202012Validator(yaml.safe_load(study_schema_text())).is_valid
     assert valid(_scour_study({"quantity": "scour", "bed_neighbours": 3}))
     ok = study(design="cases", cases={"a": {"spacing": 0.04}})

@@ -54,7 +54,7 @@ from .constants import FLUID
 from .bench import _find, _load_average, _machine, full_run, seepage_run
 from .errors import SimulationUnstable
 from .kernel import shepard
-from .plots import observed_order
+from .study.plots import observed_order
 from .engine.simulation import Simulation, set_threads
 
 THREADS = 2

@@ -102,7 +102,7 @@ def hydraulic_gradient(p_a, z_a, p_b, z_b, distance, rho_w=1000.0, g=G):
 GRADIENT_WINDOW = 0.1   # [s] running mean of the probe gradients before taking (i_y)_max
 
 
-def _running_mean(t, v, window):
+def running_mean(t, v, window):
     """Centred running mean of v(t) over ``window`` [s] (NaN-aware; the ends use what exists)."""
     t, v = np.asarray(t, float), np.asarray(v, float)
     out = np.full(v.shape, np.nan)
@@ -171,7 +171,7 @@ def scour_dataset(h5, bed_neighbours=3):
         v = v[over]
         return float(np.nanmax(v)) if np.isfinite(v).any() else np.nan
 
-    i_x_s, i_y_s = _running_mean(t, i_x, GRADIENT_WINDOW), _running_mean(t, i_y, GRADIENT_WINDOW)
+    i_x_s, i_y_s = running_mean(t, i_x, GRADIENT_WINDOW), running_mean(t, i_y, GRADIENT_WINDOW)
 
     def var(dims, data, units, long_name, **kw):
         return xr.Variable(dims, data, attrs=dict(units=units, long_name=long_name, **kw))

@@ -6,7 +6,7 @@ from types import SimpleNamespace
 import pytest
 import yaml
 
-from scoursph.study import Study
+from scoursph.study.design import Study
 
 from .conftest import REPO, SNAKEMAKE, snakemake, study_config
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from scoursph.study import Study
+from scoursph.study.design import Study
 
 from .conftest import REPO, snakemake, study_config
 

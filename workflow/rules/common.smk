@@ -9,7 +9,7 @@ from snakemake.utils import validate
 
 from scoursph import reference
 from scoursph.errors import ConfigError
-from scoursph.study import Study, config_errors
+from scoursph.study.design import Study, config_errors
 
 # the study schema is package data (config/schemas/config.schema.yaml links to it)
 SCHEMA = str(Path(reference.__file__).parent / "schemas" / "study.schema.yaml")

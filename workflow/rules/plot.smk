@@ -22,7 +22,7 @@ rule plot:
 
 
 # Scour studies: each case's maximum shear strain, water velocity and seepage force at the
-# study's plot.snapshot_times (scoursph.plots.scour_snapshots).
+# study's plot.snapshot_times (scoursph.study.plots.scour_snapshots).
 rule snapshots:
     input:
         h5="results/cases/{case}/{case}.h5",

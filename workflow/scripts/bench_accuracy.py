@@ -4,7 +4,7 @@ from pathlib import Path
 
 from scoursph.bench import write_json
 from scoursph.bench_accuracy import accuracy_figure, accuracy_rows, accuracy_table, run_accuracy
-from scoursph.measure import write_summary_csv
+from scoursph.study.reduce import write_summary_csv
 
 log = sys.stderr = open(snakemake.log[0], "w")  # the traceback of a failure goes to the log too
 result = run_accuracy(dict(snakemake.params.grid), log=lambda m: print(m, file=log, flush=True))

@@ -6,7 +6,7 @@ from pathlib import Path
 
 from scoursph.bench import write_json
 from scoursph.bench_stability import run_stability, stability_figure, stability_table
-from scoursph.measure import write_summary_csv
+from scoursph.study.reduce import write_summary_csv
 
 log = sys.stderr = open(snakemake.log[0], "w")  # the traceback of a failure goes to the log too
 result = run_stability(**snakemake.params.grid, log=lambda m: print(m, file=log, flush=True))

@@ -1,7 +1,7 @@
-"""Rule measure: one case's run -> measure.nc (scoursph.measure.measure_case)."""
+"""Rule measure: one case's run -> measure.nc (scoursph.study.reduce.measure_case)."""
 import sys
 
-from scoursph.measure import measure_case, write_netcdf
+from scoursph.study.reduce import measure_case, write_netcdf
 
 log = sys.stderr = open(snakemake.log[0], "w")  # the traceback of a failure goes to the log too
 measure = dict(snakemake.params.measure)

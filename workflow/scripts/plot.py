@@ -1,7 +1,7 @@
-"""Rule plot: figures of results/study.nc (scoursph.plots.study_figures)."""
+"""Rule plot: figures of results/study.nc (scoursph.study.plots.study_figures)."""
 import sys
 
-from scoursph.plots import study_figures
+from scoursph.study.plots import study_figures
 
 log = sys.stderr = open(snakemake.log[0], "w")  # the traceback of a failure goes to the log too
 reference = snakemake.input.reference if "reference" in snakemake.input.keys() else None

@@ -2,7 +2,7 @@
 import sys
 from pathlib import Path
 
-from scoursph.measure import reduce_cases, summary_table, write_netcdf, write_summary_csv
+from scoursph.study.reduce import reduce_cases, summary_table, write_netcdf, write_summary_csv
 
 log = sys.stderr = open(snakemake.log[0], "w")  # the traceback of a failure goes to the log too
 paths = {Path(p).parent.name: p for p in snakemake.input.measures}

@@ -1,9 +1,9 @@
-"""Rule scene: write one case's resolved scene config (scoursph.study)."""
+"""Rule scene: write one case's resolved scene config (scoursph.study.design)."""
 import sys
 
 from scoursph.errors import ConfigError
 from scoursph.engine.simulation import Simulation
-from scoursph.study import Study
+from scoursph.study.design import Study
 
 log = sys.stderr = open(snakemake.log[0], "w")  # the traceback of a failure goes to the log too
 study = Study(snakemake.config)

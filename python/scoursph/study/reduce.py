@@ -24,10 +24,10 @@ from typing import Mapping, Sequence
 import numpy as np
 import xarray as xr
 
-from .analysis import dambreak_scales, front_error, front_position, load_front_reference
-from .scene.config import config_hash
-from .engine.reader import open_run
-from .study import AXES, axis_attrs
+from ..analysis import dambreak_scales, front_error, front_position, load_front_reference
+from ..engine.reader import open_run
+from ..scene.config import config_hash
+from .design import AXES, axis_attrs
 
 STATUS_OK = "completed"
 
@@ -70,7 +70,7 @@ def scour(h5: str | os.PathLike, bed_neighbours: int = 3) -> xr.Dataset:
     """A breakwater scour case (scour.scour_dataset): SD, SW, z_s(x), probe pressures, i_x,
     i_y over time, and SD_max, SW_max, i_x_max, i_y_max.  The case's status and attributes
     (head, countermeasure) are the measurement's own (measure_case sets the status)."""
-    from .scour import scour_dataset
+    from ..scour import scour_dataset
     ds = scour_dataset(h5, bed_neighbours=bed_neighbours)
     keep = {k: ds.attrs[k] for k in ("head", "countermeasure", "spacing", "shoulder_level", "x_caisson", "x_edge",
                                     "overflow_start", "overflow_flux", "breakwater")}

@@ -1,6 +1,6 @@
 """Figures of runs against their references (matplotlib, written to files).
 
-Command line: ``python -m scoursph.plots RUN OUT_PNG [--ref REF_CSV]`` draws the dam-break front
+Command line: ``python -m scoursph.study.plots RUN OUT_PNG [--ref REF_CSV]`` draws the dam-break front
 against the packaged Martin & Moyce (1952) data (scoursph.reference) or ``REF_CSV``.
 """
 from __future__ import annotations
@@ -11,10 +11,10 @@ from pathlib import Path
 
 import numpy as np
 
-from . import reference
-from .constants import FLUID, G, SOIL, WALL
-from .analysis import dambreak_front, dambreak_scales, front_error, load_front_reference
-from .engine.reader import open_run
+from .. import reference
+from ..analysis import dambreak_front, dambreak_scales, front_error, load_front_reference
+from ..constants import FLUID, G, SOIL, WALL
+from ..engine.reader import open_run
 
 
 def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike | None,
@@ -57,7 +57,7 @@ def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike 
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m scoursph.plots",
+    ap = argparse.ArgumentParser(prog="python -m scoursph.study.plots",
                                  description="Dam-break surge front against Martin & Moyce (1952).")
     ap.add_argument("run", help="run output (.h5, .h5.part or its directory)")
     ap.add_argument("out_png", help="figure to write")
@@ -214,12 +214,12 @@ def _scour_sd_sw(plt, ds, out):
 def _gradients(plt, ds, out):
     """i_x against i_y (running means over scour.GRADIENT_WINDOW), one curve per case, and
     i_y over time."""
-    from .scour import GRADIENT_WINDOW, _running_mean
+    from ..scour import GRADIENT_WINDOW, running_mean
     fig, grid = _fig(plt, 2)
     for k in range(ds.sizes["case"]):
         t = ds["time"].values
-        ix = _running_mean(t, ds["i_x"].isel(case=k).values, GRADIENT_WINDOW)
-        iy = _running_mean(t, ds["i_y"].isel(case=k).values, GRADIENT_WINDOW)
+        ix = running_mean(t, ds["i_x"].isel(case=k).values, GRADIENT_WINDOW)
+        iy = running_mean(t, ds["i_y"].isel(case=k).values, GRADIENT_WINDOW)
         ok = np.isfinite(ix) & np.isfinite(iy)
         grid[0, 0].plot(ix[ok], iy[ok], "-", lw=1, label=_case_label(ds, k))
         grid[0, 1].plot(t[ok], iy[ok], "-", lw=1, label=_case_label(ds, k))
@@ -246,7 +246,7 @@ def scour_snapshots(h5: str | os.PathLike, out: str | os.PathLike, times=(0.5, 1
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .kernel import shepard
+    from ..kernel import shepard
 
     run = open_run(h5)
     cfg = run.config

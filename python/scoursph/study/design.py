@@ -21,8 +21,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
-from .scene.config import apply_overrides, dump_config, load_config, resolve_config, yaml_load
-from .errors import ConfigError
+from ..scene.config import apply_overrides, dump_config, load_config, resolve_config, yaml_load
+from ..errors import ConfigError
 
 
 @dataclass(frozen=True)
@@ -229,7 +229,7 @@ def config_errors(config: Mapping, schema_path: str | Path | None = None) -> str
     import jsonschema
     import yaml
 
-    from .scene.config import describe_error
+    from ..scene.config import describe_error
 
     schema = yaml.safe_load(Path(schema_path).read_text() if schema_path else study_schema_text())
     errs = sorted(jsonschema.Draft202012Validator(schema).iter_errors(config), key=lambda e: list(map(str, e.absolute_path)))
