@@ -23,7 +23,7 @@ REPO = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(REPO / "tests"))
 
 import scoursph  # noqa: E402
-from scoursph import seepage  # noqa: E402
+from scoursph.measure import seepage  # noqa: E402
 
 I_C, L, RIGHT, DX, H = 1.008, 0.1, 0.30, 0.01, 0.012
 

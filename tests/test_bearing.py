@@ -1,4 +1,4 @@
-"""The bearing-capacity measurement against Prandtl (scoursph.bearing.cohesive_prandtl, used by
+"""The bearing-capacity measurement against Prandtl (scoursph.measure.bearing.cohesive_prandtl, used by
 tests/validation/test_bearing_capacity.py and the bench_accuracy case ``bearing``) and the
 registry of the accuracy benchmark's cases, in seconds: the half/full domain choice, the
 arithmetic of ratio, error and depth correction on a short run, the cases against the grids of
@@ -10,7 +10,7 @@ import pytest
 import yaml
 
 from scoursph import bench_accuracy
-from scoursph.bearing import (COHESIVE, PRANDTL_NC, cohesive_prandtl, footing_width, half_domain, half_fits,
+from scoursph.measure.bearing import (COHESIVE, PRANDTL_NC, cohesive_prandtl, footing_width, half_domain, half_fits,
                               surface_pressure)
 from scoursph.scene.config import load_config
 from scoursph.bench import _find

@@ -1,4 +1,4 @@
-"""Command line (cli.py), dam-break reductions (analysis.py), the figure (plots.py) and the
+"""Command line (cli.py), dam-break reductions (measure/dam_break.py), the figure (study/plots.py) and the
 benchmark driver (bench.py), on scenes small enough to run in seconds."""
 import io
 import json
@@ -11,7 +11,8 @@ import pytest
 import yaml
 
 import scoursph
-from scoursph import analysis, bench, cli, reference
+from scoursph import bench, cli, reference
+from scoursph.measure import dam_break
 from scoursph.study.plots import plot_dambreak_front
 
 from scenes import DAM_BREAK_YAML, REPO, tank_scene
@@ -93,26 +94,26 @@ def test_progress_of_a_resumed_run_counts_from_its_first_report(monkeypatch):
 
 
 def test_front_error_and_reference():
-    T, Z = analysis.load_front_reference(REF_CSV)
+    T, Z = dam_break.load_front_reference(REF_CSV)
     assert len(T) == 20 and T[0] == pytest.approx(0.43) and Z[-1] == pytest.approx(5.0)
-    assert analysis.front_error(T, Z, T, Z) == 0.0
+    assert dam_break.front_error(T, Z, T, Z) == 0.0
     # 10 % ahead everywhere -> 0.1; reference points outside 0.4 <= T <= 2.5 are ignored
     Ts = np.round(np.arange(0.0, 3.0001, 0.01), 6)
     Zr = np.interp(Ts, np.r_[0.0, T], np.r_[1.0, Z])
     Zs = np.where(Ts <= 2.56, 1.1 * Zr, 9.0)
-    assert analysis.front_error(Ts, Zs, T, Z, t_bar=0.0) == pytest.approx(0.1)
+    assert dam_break.front_error(Ts, Zs, T, Z, t_bar=0.0) == pytest.approx(0.1)
     # the +-t_bar error bar in T: a front shifted by 0.03 in T is within the bar, not outside it
     shifted = np.interp(Ts - 0.03, np.r_[0.0, T], np.r_[1.0, Z])
-    assert analysis.front_error(Ts, shifted, T, Z, t_bar=0.05) < 1e-12
-    assert analysis.front_error(Ts, shifted, T, Z, t_bar=0.0) > 0.01
-    assert math.isnan(analysis.front_error([0.1], [1.0], T, Z))
+    assert dam_break.front_error(Ts, shifted, T, Z, t_bar=0.05) < 1e-12
+    assert dam_break.front_error(Ts, shifted, T, Z, t_bar=0.0) > 0.01
+    assert math.isnan(dam_break.front_error([0.1], [1.0], T, Z))
 
 
 def test_dambreak_front_of_a_run(tmp_path):
     sim = scoursph.Simulation(DAM_BREAK_YAML, overrides=["particles.spacing=0.04", "time.end=0.1",
                                                          "output.interval=0.05"])
     path = sim.run(out=tmp_path)
-    T, Z = analysis.dambreak_front(path)
+    T, Z = dam_break.dambreak_front(path)
     a, g = 0.6, 9.81
     assert len(T) == 3 and T == pytest.approx(np.array([0.0, 0.05, 0.1]) * math.sqrt(g / a))
     x = sim.x[sim.type == 0]

@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from scoursph.analysis import deposit_front
+from scoursph.measure.collapse import deposit_front
 
 
 def lattice(length, height, dx):

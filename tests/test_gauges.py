@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import scoursph
-from scoursph import seepage
+from scoursph.measure import seepage
 from scoursph.errors import ConfigError
 
 

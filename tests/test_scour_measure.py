@@ -1,10 +1,10 @@
-"""Scour measurements (scoursph.scour) on synthetic soil-particle beds with known depth and width
+"""Scour measurements (scoursph.measure.scour) on synthetic soil-particle beds with known depth and width
 (exact, by construction on the lattice) and on a soil layer at rest (nothing scours)."""
 import numpy as np
 import pytest
 
 import scoursph
-from scoursph import scour
+from scoursph.measure import scour
 
 from scenes import soil_column
 

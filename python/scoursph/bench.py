@@ -5,7 +5,7 @@ config/dam_break.yaml) and thread count, the first ``window`` simulated seconds 
 output off.  Particle-steps/s counts every real particle (fluid + wall) per step, over the wall
 time of the stepping alone (``Simulation.wall_time``), as PySPH and DualSPHysics count it.  Then, on 2 threads, each size runs to T = t sqrt(g/a) = 2.5 and
 the front Z = z/a, sampled every 0.01 in T, is compared with the reference points in
-0.4 <= T <= 2.5 (analysis.front_error, each point with its +-0.05 error bar in T, as in the
+0.4 <= T <= 2.5 (dam_break.front_error, each point with its +-0.05 error bar in T, as in the
 validation test): the largest relative error is reported with the wall time of that run.
 """
 from __future__ import annotations
@@ -22,7 +22,7 @@ from typing import Callable, Sequence
 import numpy as np
 
 from . import reference
-from .analysis import dambreak_scales, front_error, front_position, load_front_reference
+from .measure.dam_break import dambreak_scales, front_error, front_position, load_front_reference
 from .scene.config import load_config
 from .constants import FLUID, SCREEN, SOIL, WALL
 from .errors import SimulationUnstable
@@ -34,7 +34,7 @@ SEEPAGE_T_END = 1.5                # simulated seconds; k is measured over the s
 QUICK_SIZES = SIZES[:2]
 FULL_THREADS = 2
 T_SAMPLE = 0.01          # front sampling interval in T
-ERR_WINDOW = (0.4, 2.5)  # T range of the reference points compared (analysis.front_error)
+ERR_WINDOW = (0.4, 2.5)  # T range of the reference points compared (dam_break.front_error)
 
 REPO = Path(__file__).resolve().parents[2]
 
@@ -105,7 +105,7 @@ def seepage_run(dx: float, threads: int, t_end: float = SEEPAGE_T_END, config: P
     """The coupled falling-head permeameter at spacing dx: particles of each phase, steps, wall
     time of the stepping, particle-steps/s, and the error of k = q / i at the middle section
     (averaged over the second half of the run) against the input k (tests/validation/test_seepage.py)."""
-    from . import seepage
+    from .measure import seepage
     config = config or _find(None, "config/validation/seepage_darcy.yaml")
     sim = Simulation(config, overrides=[f"particles.spacing={dx!r}"], threads=threads)
     k = sim.params["seepage_k"]

@@ -5,10 +5,10 @@ Cases and error norms (the measurement of the matching test in tests/validation)
 
 * dam break (config/dam_break.yaml): largest relative front error against Martin & Moyce
   (1952) for 0.4 <= T <= 2.5, each point with its +-0.05 error bar in T (bench.full_run,
-  analysis.front_error);
+  dam_break.front_error);
 * Couette start-up (config/validation/couette.yaml): RMS of u - u_exact over the fluid at five
   times, relative to the plate speed V0, the largest of the five; u_exact the series solution
-  of Morris, Fox & Zhu (1997) Eq. (21) (analysis.couette_startup);
+  of Morris, Fox & Zhu (1997) Eq. (21) (couette.couette_startup);
 * lid-driven cavity, Re = 100 (config/validation/cavity.yaml): largest deviation of the
   centreline velocities from Ghia, Ghia & Shin (1982), Shepard-interpolated at their stations
   and averaged over t = 10..15 s, relative to the lid speed;
@@ -47,9 +47,11 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from . import bearing as _bearing
+from .measure import bearing as _bearing
 from . import reference
-from .analysis import couette_startup, load_front_reference, load_reference_csv
+from .measure.couette import couette_startup
+from .measure.dam_break import load_front_reference
+from .reference import load_reference_csv
 from .constants import FLUID
 from .bench import _find, _load_average, _machine, full_run, seepage_run
 from .errors import SimulationUnstable

@@ -10,7 +10,7 @@ soil and water timing is repeated (``repeat``, interleaved) and the fastest of e
 Then, on 2 threads, each spacing runs to ``t_end`` and the normalised runout
 (L_inf - L0)/L0 is compared with the planar law 1.2 a (Lube et al. 2005; see
 python/scoursph/data/reference/lube_2005_collapse.md and tests/validation/test_granular_collapse.py).
-L_inf is the end of the deposit (analysis.deposit_front: where it is thinner than 1 mm); the
+L_inf is the end of the deposit (measure.collapse.deposit_front: where it is thinner than 1 mm); the
 foremost particle's runout is reported beside it (it follows the isolated particles beyond
 the deposit, and does not converge with dx).
 """
@@ -23,7 +23,8 @@ from typing import Callable, Sequence
 import numpy as np
 
 from .bench import FULL_THREADS, _find, _load_average, _machine, spacing_for, timed_advance
-from .analysis import dambreak_scales, deposit_front
+from .measure.collapse import deposit_front
+from .measure.dam_break import dambreak_scales
 from .scene.config import load_config
 from .constants import SOIL
 from .errors import SimulationUnstable

@@ -11,12 +11,16 @@ Each file opens with its provenance header: the quantity and units, the original
 - ``aluminium_rod_collapse.yaml``: run-out laws of planar aluminium-rod column collapses
   (Nguyen, Bui & Fukagawa 2015);
 - ``lube_2005_collapse.md``: notes on the published granular-collapse run-out laws.
+
+:func:`load_reference_csv` reads the columns of such a CSV file.
 """
 from __future__ import annotations
 
 import os
 from importlib import resources
 from pathlib import Path
+
+import numpy as np
 
 from .errors import ConfigError
 
@@ -49,3 +53,11 @@ def resolve(value: str | os.PathLike, root: str | os.PathLike = ".", key: str = 
         return p.resolve()
     raise ConfigError(f"{key}: '{text}' is neither a packaged reference file ({', '.join(names())}) "
                       f"nor an existing file (looked for {p})")
+
+
+def load_reference_csv(path: str | os.PathLike) -> dict[str, np.ndarray]:
+    """Columns of a reference CSV ('#' comment lines, then one header line, then numbers)."""
+    lines = [ln.strip() for ln in Path(path).read_text().splitlines() if ln.strip() and not ln.startswith("#")]
+    header = [c.strip() for c in lines[0].split(",")]
+    data = np.array([[float(v) for v in ln.split(",")] for ln in lines[1:]], float).reshape(-1, len(header))
+    return {h: data[:, k] for k, h in enumerate(header)}

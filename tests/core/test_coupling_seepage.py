@@ -7,7 +7,8 @@ import numpy as np
 import pytest
 
 import scoursph
-from scoursph import ConfigError, _core, seepage
+from scoursph import ConfigError, _core
+from scoursph.measure import seepage
 
 from scenes import box_scene, seepage_box, shear_scene, soil_column, still_water_over_soil
 

@@ -7,7 +7,7 @@ from pathlib import Path
 import numpy as np
 
 from scoursph import reference
-from scoursph.analysis import load_reference_csv
+from scoursph.reference import load_reference_csv
 from scoursph.kernel import shepard  # noqa: F401
 
 REPO = Path(__file__).resolve().parents[2]

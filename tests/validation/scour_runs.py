@@ -9,7 +9,7 @@ import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from scoursph.scour import scour_dataset
+from scoursph.measure.scour import scour_dataset
 
 from .reference import CONFIG
 

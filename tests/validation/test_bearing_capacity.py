@@ -1,7 +1,7 @@
 """Bearing capacity of a rough rigid strip footing pushed into Drucker-Prager soil
 (rigid_body.c on soil_sph.c; config/validation/bearing_capacity_*.yaml).
 
-Measurement (scoursph.bearing): the footing, B = 0.07 m wide and made of no-slip dummy
+Measurement (scoursph.measure.bearing): the footing, B = 0.07 m wide and made of no-slip dummy
 particles (rough), moves down at a constant prescribed speed from resting on the surface.  Its
 mean contact pressure q = F_y / B (F_y the contact force of the soil on the whole footing,
 per unit depth) is sampled every 0.0025 s (cohesive) or 0.005 s (frictional), i.e. every
@@ -16,14 +16,14 @@ import math
 
 import pytest
 
-from scoursph.bearing import CONFIG, cohesive_prandtl, measure, ultimate_pressure
+from scoursph.measure.bearing import CONFIG, cohesive_prandtl, measure, ultimate_pressure
 
 B = 0.07
 
 
 @functools.lru_cache(maxsize=None)
 def cohesive(c: float, dx: float = 0.01) -> dict:
-    """The cohesive case at cohesion c against Prandtl (scoursph.bearing.cohesive_prandtl: q_u,
+    """The cohesive case at cohesion c against Prandtl (scoursph.measure.bearing.cohesive_prandtl: q_u,
     ratio = q_u / ((2 + pi) c), error = |ratio - 1|); at dx = 0.005 m on the half domain (B/2
     on the lattice), at dx = 0.01 m on the full one."""
     return cohesive_prandtl(c, dx)
@@ -63,7 +63,7 @@ def test_cohesive_bearing_capacity_converges_to_prandtl(c):
     D = s, and on the plastic branch q rises linearly with D/B (Brinch Hansen's depth factor
     1 + 0.4 D/B), so the window mean tends to a value above Prandtl's.  The measure compared
     here is that branch extrapolated to s = 0: the intercept of the least-squares line through
-    the samples at 0.1-0.2 B (scoursph.bearing.surface_pressure), over (2 + pi) c.
+    the samples at 0.1-0.2 B (scoursph.measure.bearing.surface_pressure), over (2 + pi) c.
 
     At dx = 0.01 m (B = 7 dx) the pressure still mobilises through 0.1 B, more slowly the
     smaller E/c, so the branch's slope is too steep and its intercept too low.  Checks: closer

@@ -20,7 +20,7 @@ import pytest
 
 import scoursph
 
-from scoursph.analysis import front_error
+from scoursph.measure.dam_break import front_error
 
 from .reference import CONFIG, load_csv
 

@@ -25,7 +25,7 @@ References (packaged under python/scoursph/data/reference/, each file names its 
 Measurements (soil particle centres, nothing interpolated):
 * kinetic energy KE = sum m v^2 / 2 over the soil, sampled every 0.02 s; its peak is the
   largest sample (check (1) needs only its order of magnitude).
-* Run-out: L_inf is the end of the deposit (scoursph.analysis.deposit_front), where its
+* Run-out: L_inf is the end of the deposit (scoursph.measure.collapse.deposit_front), where its
   thickness first falls below 1 mm, the thickness being the particles' area per unit length
   (N dx^2 / w) in bins w = 1 cm wide (4 spacings at dx = 2.5 mm) from the back wall, read
   linearly between bin centres.  1 mm is 1 % of H0, under half a particle layer at
@@ -76,7 +76,7 @@ import pytest
 
 import scoursph
 
-from scoursph.analysis import deposit_front
+from scoursph.measure.collapse import deposit_front
 
 from .reference import CONFIG, power_law
 

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 import scoursph
-from scoursph import seepage
+from scoursph.measure import seepage
 
 from .reference import CONFIG
 

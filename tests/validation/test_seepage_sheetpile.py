@@ -47,7 +47,7 @@ import numpy as np
 import pytest
 
 import scoursph
-from scoursph import seepage
+from scoursph.measure import seepage
 
 from .reference import CONFIG
 from .sheetpile_reference import (LaplaceSheetPile, elliptic_k, thin_pile_exit_gradient_face,

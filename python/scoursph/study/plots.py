@@ -12,7 +12,7 @@ from pathlib import Path
 import numpy as np
 
 from .. import reference
-from ..analysis import dambreak_front, dambreak_scales, front_error, load_front_reference
+from ..measure.dam_break import dambreak_front, dambreak_scales, front_error, load_front_reference
 from ..constants import FLUID, G, SOIL, WALL
 from ..engine.reader import open_run
 
@@ -21,7 +21,7 @@ def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike 
                         out_png: str | os.PathLike) -> Path:
     """Surge front Z = z/a against T = t sqrt(g/a) of a dam-break run, with the Martin & Moyce
     (1952) data of ``ref_csv`` (None: the packaged file); the legend gives the largest relative error for 0.4 <= T <= 2.5
-    (analysis.front_error: each reference point with its +-0.05 error bar in T)."""
+    (dam_break.front_error: each reference point with its +-0.05 error bar in T)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -214,7 +214,7 @@ def _scour_sd_sw(plt, ds, out):
 def _gradients(plt, ds, out):
     """i_x against i_y (running means over scour.GRADIENT_WINDOW), one curve per case, and
     i_y over time."""
-    from ..scour import GRADIENT_WINDOW, running_mean
+    from ..measure.scour import GRADIENT_WINDOW, running_mean
     fig, grid = _fig(plt, 2)
     for k in range(ds.sizes["case"]):
         t = ds["time"].values

@@ -8,7 +8,7 @@ gives one tidy row per case; a case that went unstable or has no measurement is 
 status (never dropped).
 
 Dam break (quantity ``dam_break_front``): the surge front Z = z/a against T = t sqrt(g/a) per
-frame and its largest relative error against Martin & Moyce (1952), as analysis.front_error
+frame and its largest relative error against Martin & Moyce (1952), as dam_break.front_error
 (each reference point with its error bar in T).
 """
 from __future__ import annotations
@@ -24,7 +24,7 @@ from typing import Mapping, Sequence
 import numpy as np
 import xarray as xr
 
-from ..analysis import dambreak_scales, front_error, front_position, load_front_reference
+from ..measure.dam_break import dambreak_scales, front_error, front_position, load_front_reference
 from ..engine.reader import open_run
 from ..scene.config import config_hash
 from .design import AXES, axis_attrs
@@ -59,7 +59,7 @@ def dam_break_front(h5: str | os.PathLike, reference: str | os.PathLike, error_w
              ekin=_var(("time",), diag["ekin"].values, "J m-1", "kinetic energy per unit depth"),
              max_rho_err=_var(("time",), diag["max_rho_err"].values, "1", "maximum relative density deviation"),
              front_error=_var((), err, "1", "max relative front error vs Martin & Moyce",
-                              comment=f"analysis.front_error: reference points {lo:g} <= T <= {hi:g}, "
+                              comment=f"dam_break.front_error: reference points {lo:g} <= T <= {hi:g}, "
                                       f"each with its error bar T +- {t_bar:g}")),
         coords=dict(time=_var(("time",), t, "s", "simulated time")))
     ds.attrs.update(column_width=a, reference=str(reference))
@@ -70,7 +70,7 @@ def scour(h5: str | os.PathLike, bed_neighbours: int = 3) -> xr.Dataset:
     """A breakwater scour case (scour.scour_dataset): SD, SW, z_s(x), probe pressures, i_x,
     i_y over time, and SD_max, SW_max, i_x_max, i_y_max.  The case's status and attributes
     (head, countermeasure) are the measurement's own (measure_case sets the status)."""
-    from ..scour import scour_dataset
+    from ..measure.scour import scour_dataset
     ds = scour_dataset(h5, bed_neighbours=bed_neighbours)
     keep = {k: ds.attrs[k] for k in ("head", "countermeasure", "spacing", "shoulder_level", "x_caisson", "x_edge",
                                     "overflow_start", "overflow_flux", "breakwater")}

@@ -8,12 +8,12 @@ settlement in [0.1 B, 0.2 B], the plastic branch of the pressure-settlement curv
 footing's whole-body contact force: base and, once it has sunk in, its sides).
 
 The cohesive case against Prandtl (``cohesive_prandtl``; tests/validation/test_bearing_capacity.py
-and the accuracy benchmark, scoursph.bench_accuracy, measure it so): q_u at cohesion c and
+and the accuracy benchmark, scoursph.bench.accuracy, measure it so): q_u at cohesion c and
 spacing dx over (2 + pi) c and the error |q_u / ((2 + pi) c) - 1|; on the half domain (below)
 where B/2 is a whole number of spacings (half_fits: dx = 0.005, 0.0025 m), on the full domain
 otherwise (dx = 0.01 m, B = 7 dx).
 
-Convergence study (``python -m scoursph.bearing``): the cohesive case (Prandtl 1920,
+Convergence study (``python -m scoursph.measure.bearing``): the cohesive case (Prandtl 1920,
 q_u = (2 + pi) c) for each cohesion at dx = 0.01 m and 0.005 m, and the frictional case
 (N_gamma = 2 q_u / (gamma B)), printed as a table and written as JSON.  Each row also gives the
 window mean with the embedment of the settled footing (depth D = s) taken out, to compare with
@@ -34,10 +34,10 @@ from pathlib import Path
 
 import numpy as np
 
-from .scene.config import load_config
-from .engine.simulation import Simulation
+from ..engine.simulation import Simulation
+from ..scene.config import load_config
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[3]
 CONFIG = REPO / "config" / "validation"
 COHESIVE = CONFIG / "bearing_capacity_cohesive.yaml"
 WINDOW = (0.1, 0.2)   # settlement range of the ultimate pressure [B]
@@ -162,7 +162,7 @@ def _row(name, dx, res, ref, ref_name, q_depth):
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m scoursph.bearing", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m scoursph.measure.bearing", description=__doc__.split("\n\n")[0])
     ap.add_argument("--dx", type=float, nargs="+", default=[0.01, 0.005], help="spacings [m] (default 0.01 0.005)")
     ap.add_argument("--cohesion", type=float, nargs="+", default=[10e3, 30e3, 100e3], help="cohesions [Pa]")
     ap.add_argument("--no-frictional", action="store_true", help="only the cohesive case")

@@ -13,8 +13,8 @@ from __future__ import annotations
 import math
 import numpy as np
 
-from .constants import FLUID, G, SOIL
-from .kernel import shepard
+from ..constants import FLUID, G, SOIL
+from ..kernel import shepard
 
 
 def water_pressure(x, y, p, kind, points, h: float) -> np.ndarray:

@@ -1,8 +1,6 @@
-"""Reductions of runs to the quantities the validation cases compare.
-
-Dam break (Martin & Moyce 1952, square column n^2 = 1): the surge front z is the largest
-distance of a fluid particle from the back wall, scaled as Z = z / a and T = t sqrt(g / a)
-with a the initial column width.
+"""The dam-break measurement (Martin & Moyce 1952, square column n^2 = 1): the surge front z
+is the largest distance of a fluid particle from the back wall, scaled as Z = z / a and
+T = t sqrt(g / a) with a the initial column width, and its error against the reference points.
 """
 from __future__ import annotations
 
@@ -13,47 +11,14 @@ from typing import Mapping
 
 import numpy as np
 
-from .constants import FLUID
-from .engine.reader import Run, open_run
+from ..constants import FLUID
+from ..engine.reader import Run, open_run
 
 
 def front_position(x: np.ndarray, kind: np.ndarray) -> float:
     """Largest x of the fluid particles (kind == FLUID) [m]."""
     xf = np.asarray(x)[np.asarray(kind) == FLUID]
     return float(xf.max()) if xf.size else math.nan
-
-
-def deposit_front(x: np.ndarray, area: float, x_back: float = 0.0, thickness: float = 1e-3,
-                  bin_width: float = 0.01) -> float:
-    """End of a granular deposit [m]: where its thickness first falls below ``thickness``.
-
-    The thickness profile is the particles' area per unit length, t_k = N_k area / bin_width,
-    over bins of ``bin_width`` from ``x_back`` (area: one particle's area, dx^2 for a lattice
-    of spacing dx, i.e. its mass over the initial density).  Scanning from the back, the first
-    bin thinner than ``thickness`` ends the deposit; the front is where t crosses
-    ``thickness``, linear between that bin's centre and the one behind it (x_back when the
-    first bin is already thinner), but not beyond the particles up to that bin (the foremost of
-    them plus half a spacing, sqrt(area)): a deposit with a sharp end (a block) ends there, not
-    half a bin further on.  Unlike the foremost particle, it does not follow the
-    isolated particles beyond the deposit, whose number and reach grow as dx shrinks (a layer of
-    one particle every few spacings has a thickness of a fraction of dx).
-    """
-    x = np.asarray(x, float)
-    if area <= 0.0 or thickness <= 0.0 or bin_width <= 0.0:
-        raise ValueError(f"deposit_front: area, thickness and bin_width must be > 0, got {area}, {thickness}, "
-                         f"{bin_width}")
-    x = x[x >= x_back]
-    if x.size == 0:
-        return float(x_back)
-    nb = int(np.floor((x.max() - x_back) / bin_width)) + 2  # the last bin lies beyond every particle
-    b = ((x - x_back) // bin_width).astype(int)
-    t = np.bincount(b, minlength=nb) * area / bin_width
-    k = int(np.argmax(t < thickness))
-    if k == 0:
-        return float(x_back)
-    c0 = x_back + (k - 0.5) * bin_width  # centre of bin k - 1
-    crossing = c0 + (t[k - 1] - thickness) / (t[k - 1] - t[k]) * bin_width
-    return float(min(crossing, x[b <= k].max() + 0.5 * np.sqrt(area)))
 
 
 def dambreak_scales(cfg: Mapping) -> tuple[float, float, float]:
@@ -127,20 +92,3 @@ def front_error(T: np.ndarray, Z: np.ndarray, ref_T: np.ndarray, ref_Z: np.ndarr
         tt = np.linspace(lo, hi, 201) if hi > lo else np.array([tr])
         worst = max(worst, float(np.min(np.abs(np.interp(tt, T, Z) - zr)) / zr))
     return worst if compared else math.nan
-
-
-def couette_startup(y: np.ndarray, t: float, v0: float, gap: float, nu: float, terms: int = 200) -> np.ndarray:
-    """Start-up Couette velocity u(y, t) [m s-1] between a plate at rest (y = 0) and one moving at
-    v0 (y = gap) from t = 0; series solution, Morris, Fox & Zhu (1997) Eq. (21)."""
-    n = np.arange(1, terms + 1)[:, None]
-    series = (2 * v0 / (n * np.pi) * (-1.0) ** n * np.sin(n * np.pi * np.asarray(y) / gap)
-              * np.exp(-nu * n**2 * np.pi**2 * t / gap**2))
-    return v0 * np.asarray(y) / gap + series.sum(axis=0)
-
-
-def load_reference_csv(path: str | os.PathLike) -> dict[str, np.ndarray]:
-    """Columns of a reference CSV ('#' comment lines, then one header line, then numbers)."""
-    lines = [ln.strip() for ln in Path(path).read_text().splitlines() if ln.strip() and not ln.startswith("#")]
-    header = [c.strip() for c in lines[0].split(",")]
-    data = np.array([[float(v) for v in ln.split(",")] for ln in lines[1:]], float).reshape(-1, len(header))
-    return {h: data[:, k] for k, h in enumerate(header)}

@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .constants import G, SOIL
+from ..constants import G, SOIL
 
 
 def bed_particles(x, y, dx, min_neighbours=3):
@@ -133,7 +133,7 @@ def scour_dataset(h5, bed_neighbours=3):
 
     import xarray as xr
 
-    from .engine.reader import open_run
+    from ..engine.reader import open_run
 
     run = open_run(h5)
     meta = (run.config.get("metadata") or {}).get("scour")
