@@ -1,5 +1,5 @@
-"""The bearing-capacity measurement against Prandtl (scoursph.measure.bearing.cohesive_prandtl, used by
-tests/validation/test_bearing_capacity.py and the bench_accuracy case ``bearing``) and the
+"""The bearing-capacity measurement against Prandtl (scoursph.measure.bearing.cohesive_prandtl,
+used by tests/validation/test_bearing_capacity.py and the bench.accuracy case ``bearing``) and the
 registry of the accuracy benchmark's cases, in seconds: the half/full domain choice, the
 arithmetic of ratio, error and depth correction on a short run, the cases against the grids of
 the study schema, and the table and figure of a result with the bearing case in it."""
@@ -9,12 +9,12 @@ import numpy as np
 import pytest
 import yaml
 
-from scoursph import bench_accuracy
-from scoursph.measure.bearing import (COHESIVE, PRANDTL_NC, cohesive_prandtl, footing_width, half_domain, half_fits,
-                              surface_pressure)
-from scoursph.scene.config import load_config
-from scoursph.bench import _find
+from scoursph.bench import accuracy as bench_accuracy
+from scoursph.bench.common import find
 from scoursph.errors import ConfigError
+from scoursph.measure.bearing import (COHESIVE, PRANDTL_NC, cohesive_prandtl, footing_width, half_domain, half_fits,
+                                      surface_pressure)
+from scoursph.scene.config import load_config
 
 
 @pytest.mark.parametrize("dx, half", [(0.01, False), (0.005, True), (0.0025, True), (0.01 / 3, False)])
@@ -64,7 +64,7 @@ def test_surface_pressure_is_the_branch_at_zero_settlement():
 def test_accuracy_cases_match_the_schema_grids():
     """Each case has a grid under bench.accuracy in the study schema and each grid a case: adding
     a case is its function and its grid."""
-    schema = yaml.safe_load(open(_find(None, "config/schemas/config.schema.yaml")))
+    schema = yaml.safe_load(open(find(None, "config/schemas/config.schema.yaml")))
     grids = schema["properties"]["bench"]["properties"]["accuracy"]["properties"]
     assert set(grids) == set(bench_accuracy.CASES)
     assert bench_accuracy.CASES["bearing"][0] is bench_accuracy.bearing

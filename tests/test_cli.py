@@ -1,5 +1,5 @@
 """Command line (cli.py), dam-break reductions (measure/dam_break.py), the figure (study/plots.py) and the
-benchmark driver (bench.py), on scenes small enough to run in seconds."""
+benchmark driver (bench/dam_break.py), on scenes small enough to run in seconds."""
 import io
 import json
 import math
@@ -11,7 +11,9 @@ import pytest
 import yaml
 
 import scoursph
-from scoursph import bench, cli, reference
+from scoursph import cli, reference
+from scoursph.bench import common as bench_common
+from scoursph.bench import dam_break as bench_dam_break
 from scoursph.measure import dam_break
 from scoursph.study.plots import plot_dambreak_front
 
@@ -125,34 +127,34 @@ def test_dambreak_front_of_a_run(tmp_path):
 
 
 def test_bench_small(tmp_path):
-    res = bench.run_bench(sizes=[400], threads=[1], config=DAM_BREAK_YAML, ref_csv=REF_CSV, window=0.01,
-                          t_full=0.6, seepage=False)
+    res = bench_dam_break.run_bench(sizes=[400], threads=[1], config=DAM_BREAK_YAML, ref_csv=REF_CSV, window=0.01,
+                                    t_full=0.6, seepage=False)
     (t,), (f,) = res["timing"], res["full"]
     assert t["fluid"] == 400 and t["spacing"] == pytest.approx(0.03) and t["particles"] > 400
     assert t["steps"] > 0 and t["particle_steps_per_s"] == pytest.approx(t["particles"] * t["steps"] / t["wall_s"])
     assert f["threads"] == 2 and f["T_end"] == pytest.approx(0.6) and 0 <= f["max_rel_front_error"] < 1
-    table = bench.format_table(res)
+    table = bench_dam_break.format_table(res)
     assert "particle-steps/s" in table and "max rel err" in table
-    out = bench.write_json(res, tmp_path / "b.json")
+    out = bench_common.write_json(res, tmp_path / "b.json")
     assert json.loads(out.read_text())["timing"][0]["fluid"] == 400
 
 
 def test_bench_seepage_row(tmp_path):
     """The coupled Darcy permeameter row of the benchmark: counts per phase, speed, k error."""
-    r = bench.seepage_run(0.01, 1, t_end=0.2)
+    r = bench_dam_break.seepage_run(0.01, 1, t_end=0.2)
     assert r["status"] == "ok" and r["water"] > 0 and r["soil"] == 250 and r["steps"] > 0
     assert r["particle_steps_per_s"] == pytest.approx(r["particles"] * r["steps"] / r["wall_s"])
     assert abs(r["k_rel_error"]) < 0.2          # 0.2 s: not yet quasi-steady, but near
     res = dict(window_s=0.01, T_full=0.6, timing=[dict(fluid=400, spacing=0.03, particles=480, threads=1, steps=10,
                                                        wall_s=0.01, particle_steps_per_s=4.8e5, status="ok")],
                full=[], seepage=[r])
-    table = bench.format_table(res)
+    table = bench_dam_break.format_table(res)
     assert "coupled Darcy" in table and "cost/water-only" in table
 
 
 def test_bench_speed_times_a_coupled_scene(tmp_path):
     """bench_speed's coupled row (the permeameter, water and soil): particles x steps / wall."""
-    from scoursph.bench_speed import run_speed, speed_figure, speed_table
+    from scoursph.bench.speed import run_speed, speed_figure, speed_table
     res = run_speed([], [], (1,), 10, coupled_spacings=[0.02])
     (r,) = res["runs"]
     assert r["scene"] == "coupled" and r["status"] == "ok" and r["steps"] == 10
@@ -164,11 +166,11 @@ def test_bench_speed_times_a_coupled_scene(tmp_path):
 def test_soil_bench_keeps_the_fastest_of_its_repeats(tmp_path):
     """bench --soil times each run `repeat` times and keeps the fastest (rows without a rate, an
     unstable run, are not picked); --repeat 0 is refused before any run, naming the option."""
-    from scoursph.bench_soil import _best, run_soil_bench
+    from scoursph.bench.soil import run_soil_bench
 
     rows = [dict(particle_steps_per_s=r, tag=k) for k, r in enumerate([2.0e6, None, 3.0e6, 2.5e6])]
-    best = _best(rows)
-    assert best["tag"] == 2 and best["repeats"] == 4
+    fastest = bench_common.best(rows)
+    assert fastest["tag"] == 2 and fastest["repeats"] == 4
     res = run_soil_bench(spacings=[0.01], threads=[1], window=0.002, t_end=0.004, repeat=2)
     (row,) = res["timing"]
     assert res["repeat"] == 2 and len(row["soil_all"]) == len(row["water_all"]) == 2
@@ -182,7 +184,7 @@ def test_scour_bench_times_both_steppings(tmp_path):
     """bench --scour at a coarse spacing and a short window: one row per substep count and
     thread count, particle-steps/s = particles x steps / wall, the case's wall time from the
     simulated rate, the substeps' speed-up against the single-rate row; and through the CLI."""
-    from scoursph.bench_scour import format_scour_table, run_scour_bench
+    from scoursph.bench.scour import format_scour_table, run_scour_bench
 
     res = run_scour_bench(spacing=0.01, threads=[1], window=0.004, jet_start=0.002, repeat=1)
     one, four = res["timing"]

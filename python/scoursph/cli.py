@@ -148,7 +148,7 @@ def _run(args):
 
 
 def cmd_bench(args) -> int:
-    from . import bench
+    from .bench import common, dam_break
 
     if args.scour or args.soil:
         if args.repeat < 1:
@@ -156,30 +156,30 @@ def cmd_bench(args) -> int:
             return 2
         log = lambda m: print(m, file=sys.stderr, flush=True)  # noqa: E731
         if args.scour:
-            from . import bench_scour
+            from .bench import scour as bench_scour
             result = bench_scour.run_scour_bench(threads=args.threads, repeat=args.repeat, log=log,
                                                  **({"spacing": args.scour_dx} if args.scour_dx else {}))
             table, name = bench_scour.format_scour_table(result), "bench_scour.json"
         else:
-            from . import bench_soil
+            from .bench import soil as bench_soil
             result = bench_soil.run_soil_bench(threads=args.threads, repeat=args.repeat, log=log,
                                                **({"spacings": [args.soil_dx, args.soil_dx / 2]} if args.soil_dx else {}))
             table, name = bench_soil.format_soil_table(result), "bench_soil.json"
         print(table)
-        out = bench.write_json(result, args.json.replace("bench.json", name))
+        out = common.write_json(result, args.json.replace("bench.json", name))
         print(f"json: {out}")
         return 0
     try:
-        result = bench.run_bench(sizes=args.sizes, threads=args.threads, quick=args.quick,
+        result = dam_break.run_bench(sizes=args.sizes, threads=args.threads, quick=args.quick,
                                  config=args.config, ref_csv=args.ref, window=args.window,
                                  t_full=args.t_full, log=lambda m: print(m, file=sys.stderr, flush=True),
-                                 partial=lambda res: bench.write_json(res, args.json),
+                                 partial=lambda res: common.write_json(res, args.json),
                                  seepage=not args.no_seepage)
     except ConfigError as e:
         print(f"config error: {e}", file=sys.stderr)
         return 2
-    print(bench.format_table(result))
-    out = bench.write_json(result, args.json)
+    print(dam_break.format_table(result))
+    out = common.write_json(result, args.json)
     print(f"json: {out}")
     return 0
 

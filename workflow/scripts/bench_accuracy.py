@@ -1,9 +1,9 @@
-"""Rule bench_accuracy: error against wall time per validation case (scoursph.bench_accuracy)."""
+"""Rule bench_accuracy: error against wall time per validation case (scoursph.bench.accuracy)."""
 import sys
 from pathlib import Path
 
-from scoursph.bench import write_json
-from scoursph.bench_accuracy import accuracy_figure, accuracy_rows, accuracy_table, run_accuracy
+from scoursph.bench.common import write_json
+from scoursph.bench.accuracy import accuracy_figure, accuracy_rows, accuracy_table, run_accuracy
 from scoursph.study.reduce import write_summary_csv
 
 log = sys.stderr = open(snakemake.log[0], "w")  # the traceback of a failure goes to the log too

@@ -1,9 +1,9 @@
-"""Rule bench_speed: particle-steps/s of water, soil and coupled scenes (scoursph.bench_speed)."""
+"""Rule bench_speed: particle-steps/s of water, soil and coupled scenes (scoursph.bench.speed)."""
 import sys
 from pathlib import Path
 
-from scoursph.bench import write_json
-from scoursph.bench_speed import run_speed, speed_figure, speed_table
+from scoursph.bench.common import write_json
+from scoursph.bench.speed import run_speed, speed_figure, speed_table
 
 log = sys.stderr = open(snakemake.log[0], "w")  # the traceback of a failure goes to the log too
 g = snakemake.params.grid

@@ -1,11 +1,11 @@
 """Rule bench_stability: stability map over CFL, c0/v_max, alpha, artificial stress
-(scoursph.bench_stability).  Runs that went on silently wrong are listed at the top of the
+(scoursph.bench.stability).  Runs that went on silently wrong are listed at the top of the
 table and in the log (the engine's detector missed them); the outputs are kept to inspect."""
 import sys
 from pathlib import Path
 
-from scoursph.bench import write_json
-from scoursph.bench_stability import run_stability, stability_figure, stability_table
+from scoursph.bench.common import write_json
+from scoursph.bench.stability import run_stability, stability_figure, stability_table
 from scoursph.study.reduce import write_summary_csv
 
 log = sys.stderr = open(snakemake.log[0], "w")  # the traceback of a failure goes to the log too

@@ -321,7 +321,7 @@ def _check_soil(cfg: dict) -> None:
 def _check_bodies(cfg: dict) -> None:
     """Rigid bodies: on soil only, thick enough to hide the soil behind them, on the lattice
     (so their particles fill exactly the width used for the mean pressure); overlaps with
-    blocks are found when the particles are built (scene.py)."""
+    blocks are found when the particles are built (builder.py)."""
     bodies = cfg.get("bodies", [])
     if not bodies:
         return

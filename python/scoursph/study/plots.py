@@ -21,7 +21,7 @@ def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike 
                         out_png: str | os.PathLike) -> Path:
     """Surge front Z = z/a against T = t sqrt(g/a) of a dam-break run, with the Martin & Moyce
     (1952) data of ``ref_csv`` (None: the packaged file); the legend gives the largest relative error for 0.4 <= T <= 2.5
-    (dam_break.front_error: each reference point with its +-0.05 error bar in T)."""
+    (measure.dam_break.front_error: each reference point with its +-0.05 error bar in T)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt

@@ -8,7 +8,7 @@ gives one tidy row per case; a case that went unstable or has no measurement is 
 status (never dropped).
 
 Dam break (quantity ``dam_break_front``): the surge front Z = z/a against T = t sqrt(g/a) per
-frame and its largest relative error against Martin & Moyce (1952), as dam_break.front_error
+frame and its largest relative error against Martin & Moyce (1952), as measure.dam_break.front_error
 (each reference point with its error bar in T).
 """
 from __future__ import annotations
@@ -59,7 +59,7 @@ def dam_break_front(h5: str | os.PathLike, reference: str | os.PathLike, error_w
              ekin=_var(("time",), diag["ekin"].values, "J m-1", "kinetic energy per unit depth"),
              max_rho_err=_var(("time",), diag["max_rho_err"].values, "1", "maximum relative density deviation"),
              front_error=_var((), err, "1", "max relative front error vs Martin & Moyce",
-                              comment=f"dam_break.front_error: reference points {lo:g} <= T <= {hi:g}, "
+                              comment=f"measure.dam_break.front_error: reference points {lo:g} <= T <= {hi:g}, "
                                       f"each with its error bar T +- {t_bar:g}")),
         coords=dict(time=_var(("time",), t, "s", "simulated time")))
     ds.attrs.update(column_width=a, reference=str(reference))

@@ -17,10 +17,9 @@ from __future__ import annotations
 import datetime as _dt
 from typing import Callable, Sequence
 
-from .bench import _find, _load_average, _machine, timed_advance
-from .bench_soil import _best
-from .scene.breakwater import scour_defaults
-from .engine.simulation import Simulation, set_threads
+from ..engine.simulation import Simulation, set_threads
+from ..scene.breakwater import scour_defaults
+from .common import best, find, load_average, machine, timed_advance
 
 CASE_SECONDS = scour_defaults()["seepage_time"] + scour_defaults()["overflow_time"]
 
@@ -32,11 +31,11 @@ def run_scour_bench(case: str = "B1", spacing: float = 0.005, substeps: Sequence
         raise ValueError(f"repeat must be >= 1, got {repeat}")
     if not 0 < jet_start < window:
         raise ValueError(f"jet_start must lie in (0, window = {window}), got {jet_start}")
-    config = _find(None, f"config/scour/{case}.yaml")
+    config = find(None, f"config/scour/{case}.yaml")
     result = dict(benchmark="scour_case", config=str(config), case=case, spacing=spacing, window_s=window,
                   jet_start_s=jet_start, case_seconds=CASE_SECONDS, repeat=repeat,
                   date=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
-                  machine=dict(_machine(), load_average_start=_load_average()), timing=[])
+                  machine=dict(machine(), load_average_start=load_average()), timing=[])
     before = set_threads(None)
     try:
         for nt in threads:
@@ -50,7 +49,7 @@ def run_scour_bench(case: str = "B1", spacing: float = 0.005, substeps: Sequence
                     rows[k].append(dict(soil_substeps=k, water=int(sim.diagnostics()["n_fluid"]),
                                         **timed_advance(sim, window)))
             for k in substeps:
-                r = _best(rows[k])
+                r = best(rows[k])
                 rate = r["sim_time"] / r["wall_s"] if r["wall_s"] else None
                 result["timing"].append(dict(r, sim_s_per_wall_s=rate, case_wall_s=CASE_SECONDS / rate if rate else None,
                                              all=[x["particle_steps_per_s"] for x in rows[k]]))
@@ -60,7 +59,7 @@ def run_scour_bench(case: str = "B1", spacing: float = 0.005, substeps: Sequence
         base = next((b for b in result["timing"] if b["threads"] == r["threads"] and b["soil_substeps"] == 1), None)
         if base and base["sim_s_per_wall_s"] and r["sim_s_per_wall_s"]:
             r["speedup"] = r["sim_s_per_wall_s"] / base["sim_s_per_wall_s"]
-    result["machine"]["load_average_end"] = _load_average()
+    result["machine"]["load_average_end"] = load_average()
     return result
 
 

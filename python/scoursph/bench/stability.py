@@ -24,10 +24,10 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from .bench import _find, _load_average, _machine
-from .constants import FLUID, SOIL
-from .errors import ConfigError, SimulationUnstable
-from .engine.simulation import Simulation, set_threads
+from ..constants import FLUID, SOIL
+from ..engine.simulation import Simulation, set_threads
+from ..errors import ConfigError, SimulationUnstable
+from .common import find, load_average, machine
 
 SAMPLE = 0.05        # [s] between independent checks
 ENERGY_TOL = 0.05    # [1] allowed gain of E_k + E_p, fraction of the initial E_p above the floor
@@ -116,11 +116,11 @@ def run_stability(cfl, sound_speed_factor, av_alpha, soil_as_eps, water_spacing,
             "soil": (grid("soil", cfl, av_alpha=av_alpha, soil_as_eps=soil_as_eps), soil_spacing, soil_end)}
     result = dict(benchmark="stability", threads=THREADS, sample_s=SAMPLE, energy_tol=ENERGY_TOL, base=BASE,
                   date=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
-                  machine=dict(_machine(), load_average_start=_load_average()), runs=[])
+                  machine=dict(machine(), load_average_start=load_average()), runs=[])
     before = set_threads(None)
     try:
         for scene, (runs, dx, t_end) in plan.items():
-            config = _find(None, SCENES[scene]["config"])
+            config = find(None, SCENES[scene]["config"])
             for r in runs:
                 over = [f"particles.spacing={dx!r}", f"time.cfl={r['cfl']!r}"]
                 over += [f"{SCENES[scene]['knobs'][k]}={r[k]!r}" for k in SCENES[scene]["knobs"]]
@@ -131,7 +131,7 @@ def run_stability(cfl, sound_speed_factor, av_alpha, soil_as_eps, water_spacing,
         set_threads(before)
     result["largest_stable_cfl"] = largest_stable_cfl(result)
     result["silently_wrong"] = sum(r["status"] == "silently_wrong" for r in result["runs"])
-    result["machine"]["load_average_end"] = _load_average()
+    result["machine"]["load_average_end"] = load_average()
     return result
 
 

@@ -5,28 +5,26 @@ config/dam_break.yaml) and thread count, the first ``window`` simulated seconds 
 output off.  Particle-steps/s counts every real particle (fluid + wall) per step, over the wall
 time of the stepping alone (``Simulation.wall_time``), as PySPH and DualSPHysics count it.  Then, on 2 threads, each size runs to T = t sqrt(g/a) = 2.5 and
 the front Z = z/a, sampled every 0.01 in T, is compared with the reference points in
-0.4 <= T <= 2.5 (dam_break.front_error, each point with its +-0.05 error bar in T, as in the
+0.4 <= T <= 2.5 (measure.dam_break.front_error, each point with its +-0.05 error bar in T, as in the
 validation test): the largest relative error is reported with the wall time of that run.
 """
 from __future__ import annotations
 
 import datetime as _dt
-import json
 import math
 import os
-import platform
-import subprocess
 from pathlib import Path
 from typing import Callable, Sequence
 
 import numpy as np
 
-from . import reference
-from .measure.dam_break import dambreak_scales, front_error, front_position, load_front_reference
-from .scene.config import load_config
-from .constants import FLUID, SCREEN, SOIL, WALL
-from .errors import SimulationUnstable
-from .engine.simulation import Simulation, set_threads
+from .. import reference
+from ..constants import FLUID, SCREEN, SOIL, WALL
+from ..engine.simulation import Simulation, set_threads
+from ..errors import SimulationUnstable
+from ..measure.dam_break import dambreak_scales, front_error, front_position, load_front_reference
+from ..scene.config import load_config
+from .common import find, load_average, machine, timed_advance
 
 SIZES = (3600, 14400, 57600)
 SEEPAGE_SPACINGS = (0.01, 0.005)   # coupled Darcy permeameter (config/validation/seepage_darcy.yaml)
@@ -34,17 +32,7 @@ SEEPAGE_T_END = 1.5                # simulated seconds; k is measured over the s
 QUICK_SIZES = SIZES[:2]
 FULL_THREADS = 2
 T_SAMPLE = 0.01          # front sampling interval in T
-ERR_WINDOW = (0.4, 2.5)  # T range of the reference points compared (dam_break.front_error)
-
-REPO = Path(__file__).resolve().parents[2]
-
-
-def _find(path: str | os.PathLike | None, default: str) -> Path:
-    """A given path as is; the default relative to the working directory, else to the repository."""
-    if path is not None:
-        return Path(path)
-    p = Path(default)
-    return p if p.exists() else REPO / default
+ERR_WINDOW = (0.4, 2.5)  # T range of the reference points compared (measure.dam_break.front_error)
 
 
 def spacing_for(n_fluid: int, width: float) -> float:
@@ -54,19 +42,6 @@ def spacing_for(n_fluid: int, width: float) -> float:
 
 def _make(config: Path, dx: float, threads: int) -> Simulation:
     return Simulation(config, overrides=[f"particles.spacing={dx!r}"], threads=threads)
-
-
-def timed_advance(sim: Simulation, window: float) -> dict:
-    """Step ``sim`` to t = window without output: threads, particles, steps, wall time and
-    particle-steps/s over the stepping, and whether it stayed stable."""
-    status = "ok"
-    try:
-        sim.advance_to(window)
-    except SimulationUnstable as e:
-        status = f"unstable: {e}"
-    wall = sim.wall_time
-    return dict(threads=set_threads(None), particles=sim.n, steps=sim.steps, sim_time=sim.time, wall_s=wall,
-                particle_steps_per_s=sim.n * sim.steps / wall if wall else None, status=status)
 
 
 def time_window(config: Path, dx: float, threads: int, window: float) -> dict:
@@ -105,8 +80,8 @@ def seepage_run(dx: float, threads: int, t_end: float = SEEPAGE_T_END, config: P
     """The coupled falling-head permeameter at spacing dx: particles of each phase, steps, wall
     time of the stepping, particle-steps/s, and the error of k = q / i at the middle section
     (averaged over the second half of the run) against the input k (tests/validation/test_seepage.py)."""
-    from .measure import seepage
-    config = config or _find(None, "config/validation/seepage_darcy.yaml")
+    from ..measure import seepage
+    config = config or find(None, "config/validation/seepage_darcy.yaml")
     sim = Simulation(config, overrides=[f"particles.spacing={dx!r}"], threads=threads)
     k = sim.params["seepage_k"]
     counts = {name: int(np.sum(sim.type == t)) for name, t in (("water", FLUID), ("soil", SOIL), ("walls", WALL),
@@ -127,29 +102,13 @@ def seepage_run(dx: float, threads: int, t_end: float = SEEPAGE_T_END, config: P
                 k_rel_error=float(np.mean(ks) / k - 1.0) if ks else None, status=status)
 
 
-def _load_average() -> list | None:
-    """1, 5 and 15 minute load averages: other work on the cores skews the timings."""
-    return [round(x, 2) for x in os.getloadavg()] if hasattr(os, "getloadavg") else None
-
-
-def _machine() -> dict:
-    info = dict(platform=platform.platform(), python=platform.python_version(), cpus=os.cpu_count(),
-                omp_num_threads=os.environ.get("OMP_NUM_THREADS"), omp_wait_policy=os.environ.get("OMP_WAIT_POLICY"))
-    try:
-        info["git_commit"] = subprocess.run(["git", "rev-parse", "--short", "HEAD"], cwd=REPO, capture_output=True,
-                                            text=True, timeout=5).stdout.strip() or None
-    except (OSError, subprocess.SubprocessError):
-        info["git_commit"] = None
-    return info
-
-
 def run_bench(sizes: Sequence[int] | None = None, threads: Sequence[int] = (1, 2), quick: bool = False,
               config: str | os.PathLike | None = None, ref_csv: str | os.PathLike | None = None,
               window: float = 0.1, t_full: float = 2.5, log: Callable[[str], None] = lambda m: None,
               partial: Callable[[dict], None] | None = None, seepage: bool = True) -> dict:
     """Timing runs for every (size, threads) and a full accuracy run per size (see module doc).
     ``partial`` is called with the result so far after every run (to save long benchmarks)."""
-    config = _find(config, "config/dam_break.yaml")
+    config = find(config, "config/dam_break.yaml")
     ref_path = Path(ref_csv) if ref_csv is not None else reference.path(reference.DAM_BREAK_FRONT)
     ref = load_front_reference(ref_path)
     sizes = list(sizes) if sizes else list(QUICK_SIZES if quick else SIZES)
@@ -157,7 +116,7 @@ def run_bench(sizes: Sequence[int] | None = None, threads: Sequence[int] = (1, 2
     result = dict(benchmark="dam_break", config=str(config), reference=str(ref_path) if ref else None,
                   window_s=window, column_width_m=width, T_full=t_full,
                   date=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
-                  machine=dict(_machine(), load_average_start=_load_average()), timing=[], full=[])
+                  machine=dict(machine(), load_average_start=load_average()), timing=[], full=[])
     before = set_threads(None)
     try:
         for n in sizes:
@@ -182,7 +141,7 @@ def run_bench(sizes: Sequence[int] | None = None, threads: Sequence[int] = (1, 2
                     partial(result)
     finally:
         set_threads(before)
-    result["machine"]["load_average_end"] = _load_average()
+    result["machine"]["load_average_end"] = load_average()
     return result
 
 
@@ -232,10 +191,3 @@ def _seepage_table(result: dict) -> list:
                     f"{ratio:>14.2f}x {100 * err if err is not None else float('nan'):>7.2f}%"
                     + ("" if r["status"] == "ok" else f"  ({r['status']})"))
     return rows
-
-
-def write_json(result: dict, path: str | os.PathLike) -> Path:
-    p = Path(path)
-    p.parent.mkdir(parents=True, exist_ok=True)
-    p.write_text(json.dumps(result, indent=1) + "\n")
-    return p

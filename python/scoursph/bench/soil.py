@@ -22,13 +22,14 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from .bench import FULL_THREADS, _find, _load_average, _machine, spacing_for, timed_advance
-from .measure.collapse import deposit_front
-from .measure.dam_break import dambreak_scales
-from .scene.config import load_config
-from .constants import SOIL
-from .errors import SimulationUnstable
-from .engine.simulation import Simulation, set_threads
+from ..constants import SOIL
+from ..engine.simulation import Simulation, set_threads
+from ..errors import SimulationUnstable
+from ..measure.collapse import deposit_front
+from ..measure.dam_break import dambreak_scales
+from ..scene.config import load_config
+from .common import best, find, load_average, machine, timed_advance
+from .dam_break import FULL_THREADS, spacing_for
 
 SPACINGS = (0.0025, 0.00125)
 
@@ -56,12 +57,6 @@ def collapse_full(config: Path, dx: float, t_end: float) -> dict:
                 runout=runout, runout_farthest=farthest, runout_law=law, runout_rel_error=runout / law - 1.0, status=status)
 
 
-def _best(rows: list) -> dict:
-    """The fastest of repeated timings of one run (the least disturbed by other load)."""
-    ok = [r for r in rows if r["particle_steps_per_s"]]
-    return dict(max(ok, key=lambda r: r["particle_steps_per_s"]) if ok else rows[0], repeats=len(rows))
-
-
 def run_soil_bench(spacings: Sequence[float] = SPACINGS, threads: Sequence[int] = (1, 2), window: float = 0.05,
                    t_end: float = 0.7, config: str | None = None, water_config: str | None = None, repeat: int = 3,
                    log: Callable[[str], None] = lambda m: None) -> dict:
@@ -69,12 +64,12 @@ def run_soil_bench(spacings: Sequence[float] = SPACINGS, threads: Sequence[int] 
     kept: on a shared machine the run to run spread is 10-40 %), then the full runs."""
     if repeat < 1:
         raise ValueError(f"repeat must be >= 1, got {repeat}")
-    config = _find(config, "config/validation/granular_collapse.yaml")
-    water = _find(water_config, "config/dam_break.yaml")
+    config = find(config, "config/validation/granular_collapse.yaml")
+    water = find(water_config, "config/dam_break.yaml")
     width, _, _ = dambreak_scales(load_config(water))
     result = dict(benchmark="granular_collapse", config=str(config), water_config=str(water), window_s=window,
                   t_end=t_end, repeat=repeat, date=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
-                  machine=dict(_machine(), load_average_start=_load_average()), timing=[], full=[])
+                  machine=dict(machine(), load_average_start=load_average()), timing=[], full=[])
     before = set_threads(None)
     try:
         for dx in spacings:
@@ -89,7 +84,7 @@ def run_soil_bench(spacings: Sequence[float] = SPACINGS, threads: Sequence[int] 
                     log(f"bench --soil: timing dam break with {n_soil} fluid particles on {nt} thread(s)")
                     wsim = Simulation(water, [f"particles.spacing={spacing_for(n_soil, width)!r}"], threads=nt)
                     water_rows.append(dict(timed_advance(wsim, 2.0 * window), fluid=int(wsim.diagnostics()["n_fluid"])))
-                soil_row, water_row = _best(soil_rows), _best(water_rows)
+                soil_row, water_row = best(soil_rows), best(water_rows)
                 s, w = soil_row["particle_steps_per_s"], water_row["particle_steps_per_s"]
                 result["timing"].append(dict(soil_row, water=water_row, ratio=s / w if s and w else None,
                                              soil_all=[r["particle_steps_per_s"] for r in soil_rows],
@@ -103,7 +98,7 @@ def run_soil_bench(spacings: Sequence[float] = SPACINGS, threads: Sequence[int] 
     if len(full) >= 2:
         result["runout_change_dx_half"] = full[1]["runout"] / full[0]["runout"] - 1.0
         result["runout_farthest_change_dx_half"] = full[1]["runout_farthest"] / full[0]["runout_farthest"] - 1.0
-    result["machine"]["load_average_end"] = _load_average()
+    result["machine"]["load_average_end"] = load_average()
     return result
 
 

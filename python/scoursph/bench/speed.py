@@ -5,7 +5,7 @@ permeameter, config/validation/seepage_darcy.yaml) at several sizes on each thre
 
 Each run builds the scene at one spacing, takes WARMUP steps untimed (first-touch, caches),
 then times ``steps`` steps with output off: particle-steps/s = real particles (moving + wall)
-x steps / stepping wall time (Simulation.wall_time), as bench.py, PySPH and DualSPHysics
+x steps / stepping wall time (Simulation.wall_time), as bench/dam_break.py, PySPH and DualSPHysics
 count it.  Cost per particle-step is its inverse.
 """
 from __future__ import annotations
@@ -14,9 +14,9 @@ import datetime as _dt
 from pathlib import Path
 from typing import Callable, Sequence
 
-from .bench import _find, _load_average, _machine, write_json
-from .errors import SimulationUnstable
-from .engine.simulation import Simulation, set_threads
+from ..engine.simulation import Simulation, set_threads
+from ..errors import SimulationUnstable
+from .common import find, load_average, machine
 
 WARMUP = 10
 SCENES = {"water": "config/dam_break.yaml", "soil": "config/validation/granular_collapse.yaml",
@@ -43,18 +43,18 @@ def run_speed(water_spacings: Sequence[float], soil_spacings: Sequence[float], t
               coupled_spacings: Sequence[float] = ()) -> dict:
     result = dict(benchmark="speed", steps=steps, warmup=WARMUP,
                   date=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
-                  machine=dict(_machine(), load_average_start=_load_average()), runs=[])
+                  machine=dict(machine(), load_average_start=load_average()), runs=[])
     before = set_threads(None)
     try:
         for scene, spacings in (("water", water_spacings), ("soil", soil_spacings), ("coupled", coupled_spacings)):
-            config = _find(None, SCENES[scene])
+            config = find(None, SCENES[scene])
             for dx in spacings:
                 for nt in threads:
                     log(f"bench_speed: {scene} dx = {dx:g} m on {nt} thread(s), {steps} steps")
                     result["runs"].append(dict(scene=scene, config=str(config), **time_steps(config, dx, nt, steps)))
     finally:
         set_threads(before)
-    result["machine"]["load_average_end"] = _load_average()
+    result["machine"]["load_average_end"] = load_average()
     return result
 
 
@@ -95,4 +95,4 @@ def speed_figure(result: dict, png: str | Path) -> Path:
     return Path(png)
 
 
-__all__ = ["run_speed", "speed_table", "speed_figure", "write_json"]
+__all__ = ["run_speed", "speed_table", "speed_figure"]

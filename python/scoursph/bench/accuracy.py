@@ -4,29 +4,29 @@ resolutions for each validation case, with the observed order of convergence.
 Cases and error norms (the measurement of the matching test in tests/validation):
 
 * dam break (config/dam_break.yaml): largest relative front error against Martin & Moyce
-  (1952) for 0.4 <= T <= 2.5, each point with its +-0.05 error bar in T (bench.full_run,
-  dam_break.front_error);
+  (1952) for 0.4 <= T <= 2.5, each point with its +-0.05 error bar in T (bench.dam_break.full_run,
+  measure.dam_break.front_error);
 * Couette start-up (config/validation/couette.yaml): RMS of u - u_exact over the fluid at five
   times, relative to the plate speed V0, the largest of the five; u_exact the series solution
-  of Morris, Fox & Zhu (1997) Eq. (21) (couette.couette_startup);
+  of Morris, Fox & Zhu (1997) Eq. (21) (measure.couette.couette_startup);
 * lid-driven cavity, Re = 100 (config/validation/cavity.yaml): largest deviation of the
   centreline velocities from Ghia, Ghia & Shin (1982), Shepard-interpolated at their stations
   and averaged over t = 10..15 s, relative to the lid speed;
 * bearing capacity of a rough rigid strip footing pushed into cohesive Drucker-Prager soil
   (config/validation/bearing_capacity_cohesive.yaml, c = 30 kPa): |q_u / ((2 + pi) c) - 1|
   against Prandtl (1920), q_u the mean footing pressure over settlement 0.1-0.2 B
-  (scoursph.bearing.cohesive_prandtl; half domain where B/2 is a whole number of spacings).
+  (scoursph.measure.bearing.cohesive_prandtl; half domain where B/2 is a whole number of spacings).
   Each run also records q_u, ratio = q_u / ((2 + pi) c) and depth_corrected (the same window
   with Brinch Hansen's depth factor 1 + 0.4 s/B taken out) in the JSON.  The window's q_u
   includes the footing's embedment of 0.1-0.2 B, which Prandtl's surface footing lacks, so this
   error need not fall with dx and its observed order is not an order of convergence to Prandtl.
   The JSON's ``surface`` is the quantity Prandtl's solution gives, the plastic branch
-  extrapolated to zero settlement (scoursph.bearing.surface_pressure), the comparison of
+  extrapolated to zero settlement (scoursph.measure.bearing.surface_pressure), the comparison of
   test_bearing_capacity.py's convergence check.
 
 * Darcy permeameter (config/validation/seepage_darcy.yaml, L = 0.5 m, k = 1 cm/s, water and soil
   coupled): |k/k_input - 1| with k = q / i at mid-column (seepage.permeameter, as
-  tests/validation/test_seepage.py) averaged over 1.5-3 s (bench.seepage_run, the coupled rows
+  tests/validation/test_seepage.py) averaged over 1.5-3 s (bench.dam_break.seepage_run, the coupled rows
   of `scoursph bench`).  The discrete steady balance is Darcy's
   law exactly, so this error is the lattice error of the probe gradient and the flux band, not
   a discretisation error that must fall as dx^p.
@@ -47,17 +47,18 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from .measure import bearing as _bearing
-from . import reference
-from .measure.couette import couette_startup
-from .measure.dam_break import load_front_reference
-from .reference import load_reference_csv
-from .constants import FLUID
-from .bench import _find, _load_average, _machine, full_run, seepage_run
-from .errors import SimulationUnstable
-from .kernel import shepard
-from .study.plots import observed_order
-from .engine.simulation import Simulation, set_threads
+from .. import reference
+from ..constants import FLUID
+from ..engine.simulation import Simulation, set_threads
+from ..errors import SimulationUnstable
+from ..kernel import shepard
+from ..measure import bearing as _bearing
+from ..measure.couette import couette_startup
+from ..measure.dam_break import load_front_reference
+from ..reference import load_reference_csv
+from ..study.plots import observed_order
+from .common import find, load_average, machine
+from .dam_break import full_run, seepage_run
 
 THREADS = 2
 COUETTE_TIMES = (0.0225, 0.045, 0.1125, 0.225, 0.6)  # [s], as tests/validation/test_couette_poiseuille.py
@@ -79,13 +80,13 @@ def case(name: str, norm: str):
 @case("dam_break", "max relative front error vs Martin & Moyce (1952), 0.4 <= T <= 2.5")
 def dam_break(dx: float) -> dict:
     ref = load_front_reference(reference.path("martin_moyce_1952_front.csv"))
-    r = full_run(_find(None, "config/dam_break.yaml"), dx, 2.5, ref)
+    r = full_run(find(None, "config/dam_break.yaml"), dx, 2.5, ref)
     return dict(spacing=dx, particles=r["particles"], steps=r["steps"], wall_s=r["wall_s"],
                 error=r["max_rel_front_error"], status=r["status"])
 
 
 def _run(config: str, dx: float, sample: Callable[[Simulation, float], float], times) -> dict:
-    sim = Simulation(_find(None, config), [f"particles.spacing={dx!r}"], threads=THREADS)
+    sim = Simulation(find(None, config), [f"particles.spacing={dx!r}"], threads=THREADS)
     errs, status = [], "ok"
     try:
         for t in times:
@@ -156,7 +157,7 @@ def darcy(dx: float) -> dict:
 def run_accuracy(spacings: dict, log: Callable[[str], None] = lambda m: None) -> dict:
     result = dict(benchmark="accuracy", threads=THREADS,
                   date=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
-                  machine=dict(_machine(), load_average_start=_load_average()), cases={})
+                  machine=dict(machine(), load_average_start=load_average()), cases={})
     before = set_threads(None)
     try:
         for case, dxs in spacings.items():
@@ -171,7 +172,7 @@ def run_accuracy(spacings: dict, log: Callable[[str], None] = lambda m: None) ->
                                                                        [r["error"] for r in ok]))
     finally:
         set_threads(before)
-    result["machine"]["load_average_end"] = _load_average()
+    result["machine"]["load_average_end"] = load_average()
     return result
 
 
