@@ -20,7 +20,7 @@ CORE_HDR  := $(wildcard core/*.h)
 
 SNAKEMAKE := .venv/bin/snakemake
 
-.PHONY: all setup demo test bench check-asan check-layers clean distclean study smoke bench-workflow
+.PHONY: all setup demo test bench check-asan check-layers check-imports clean distclean study smoke bench-workflow
 
 all: study
 
@@ -50,6 +50,11 @@ bench-workflow: setup
 # The C core's layering: no core file in an include or call cycle (scripts/check_core_layers.py).
 check-layers:
 	python3 scripts/check_core_layers.py
+
+# The Python package's import stack: scene -> engine -> measure -> study -> bench -> cli, no cycle,
+# no private name of another module (scripts/check_python_imports.py).
+check-imports:
+	python3 scripts/check_python_imports.py
 
 # The C core and its self-test under AddressSanitizer + UndefinedBehaviorSanitizer.
 # UBSan findings are made fatal at run time (halt_on_error), so they fail the check.
