@@ -9,11 +9,12 @@ from typing import Callable, Iterable, Mapping
 
 import numpy as np
 
-from . import _core
-from .config import config_hash, dump_config, load_config, resolve_config
-from .errors import ConfigError, ScourSphError, SimulationUnstable
+from .. import _core
+from ..constants import SCREEN, WALL
+from ..errors import ConfigError, ScourSphError, SimulationUnstable
+from ..scene.builder import body_specs, build_scene, flow_specs
+from ..scene.config import config_hash, dump_config, load_config, resolve_config, section
 from .reader import BODY_SERIES, bodies_dataset
-from .scene import body_specs, build_scene, flow_specs
 
 ffi, lib = _core.ffi, _core.lib
 
@@ -95,7 +96,7 @@ class Simulation:
         for k, o in enumerate(self.outflows, start=1):
             self._check(lib.sph_outflow_set(self._sim, k, o["name"].encode(), *o["lo"], *o["hi"], o["start"]), ConfigError)
         n = len(arrays["x"])
-        has_walls = bool(np.any((arrays["type"] == 1) | (arrays["type"] == 4)))  # dummy walls, screens
+        has_walls = bool(np.any((arrays["type"] == WALL) | (arrays["type"] == SCREEN)))  # dummy walls, screens
         self._check(lib.sph_alloc_particles(self._sim, n, 1 if has_walls else 0))
         for k, v in arrays.items():
             if k.startswith("wall_") and not has_walls:
@@ -113,7 +114,7 @@ class Simulation:
         if probes:
             xy = ffi.new("double[]", [c for q in probes for c in q["at"]])
             self._check(lib.sph_set_probes(self._sim, len(probes), xy))
-        if (cfg.get("output") or {}).get("probe_average"):
+        if section(cfg, "output")["probe_average"]:
             if not probes:
                 raise ConfigError("output.probe_average: true needs probes (the scene has none)")
             self._check(lib.sph_set_probe_average(self._sim, 1))

@@ -24,9 +24,10 @@ from typing import Callable, Sequence
 
 import numpy as np
 
-from .bench import _find, _load_average, _machine
-from .errors import ConfigError, SimulationUnstable
-from .simulation import Simulation, set_threads
+from ..constants import FLUID, SOIL
+from ..engine.simulation import Simulation, set_threads
+from ..errors import ConfigError, SimulationUnstable
+from .common import find, load_average, machine
 
 SAMPLE = 0.05        # [s] between independent checks
 ENERGY_TOL = 0.05    # [1] allowed gain of E_k + E_p, fraction of the initial E_p above the floor
@@ -43,7 +44,7 @@ BASE = {"water": dict(sound_speed_factor=10.0, av_alpha=0.1), "soil": dict(av_al
 
 
 def _energy(sim: Simulation, g: float, y0: float) -> tuple[float, float]:
-    moving = (sim.type == 0) | (sim.type == 3)
+    moving = (sim.type == FLUID) | (sim.type == SOIL)
     m = sim.mass[moving]
     ek = 0.5 * float(np.sum(m * (sim.vx[moving] ** 2 + sim.vy[moving] ** 2)))
     return ek, float(np.sum(m * g * (sim.y[moving] - y0)))
@@ -52,11 +53,11 @@ def _energy(sim: Simulation, g: float, y0: float) -> tuple[float, float]:
 def check_state(sim: Simulation, e0: float, ep0: float, g: float) -> str | None:
     """The first failed independent check of the current state, or None."""
     cfg = sim.config
-    moving = (sim.type == 0) | (sim.type == 3)
+    moving = (sim.type == FLUID) | (sim.type == SOIL)
     for k in ("x", "y", "vx", "vy", "rho", "p"):
         if not np.all(np.isfinite(sim.field(k)[moving])):
             return f"non-finite {k} at t = {sim.time:.4g} s"
-    water = sim.type == 0
+    water = sim.type == FLUID
     if water.any():
         err, bound = float(np.abs(sim.rho[water] / sim.params["rho0"] - 1).max()), sim.params["max_density_error"]
         if err > bound:
@@ -115,11 +116,11 @@ def run_stability(cfl, sound_speed_factor, av_alpha, soil_as_eps, water_spacing,
             "soil": (grid("soil", cfl, av_alpha=av_alpha, soil_as_eps=soil_as_eps), soil_spacing, soil_end)}
     result = dict(benchmark="stability", threads=THREADS, sample_s=SAMPLE, energy_tol=ENERGY_TOL, base=BASE,
                   date=_dt.datetime.now(_dt.timezone.utc).isoformat(timespec="seconds"),
-                  machine=dict(_machine(), load_average_start=_load_average()), runs=[])
+                  machine=dict(machine(), load_average_start=load_average()), runs=[])
     before = set_threads(None)
     try:
         for scene, (runs, dx, t_end) in plan.items():
-            config = _find(None, SCENES[scene]["config"])
+            config = find(None, SCENES[scene]["config"])
             for r in runs:
                 over = [f"particles.spacing={dx!r}", f"time.cfl={r['cfl']!r}"]
                 over += [f"{SCENES[scene]['knobs'][k]}={r[k]!r}" for k in SCENES[scene]["knobs"]]
@@ -130,7 +131,7 @@ def run_stability(cfl, sound_speed_factor, av_alpha, soil_as_eps, water_spacing,
         set_threads(before)
     result["largest_stable_cfl"] = largest_stable_cfl(result)
     result["silently_wrong"] = sum(r["status"] == "silently_wrong" for r in result["runs"])
-    result["machine"]["load_average_end"] = _load_average()
+    result["machine"]["load_average_end"] = load_average()
     return result
 
 

@@ -1,6 +1,6 @@
 """Figures of runs against their references (matplotlib, written to files).
 
-Command line: ``python -m scoursph.plots RUN OUT_PNG [--ref REF_CSV]`` draws the dam-break front
+Command line: ``python -m scoursph.study.plots RUN OUT_PNG [--ref REF_CSV]`` draws the dam-break front
 against the packaged Martin & Moyce (1952) data (scoursph.reference) or ``REF_CSV``.
 """
 from __future__ import annotations
@@ -11,16 +11,17 @@ from pathlib import Path
 
 import numpy as np
 
-from . import reference
-from .analysis import dambreak_front, dambreak_scales, front_error, load_front_reference
-from .reader import open_run
+from .. import reference
+from ..measure.dam_break import dambreak_front, dambreak_scales, front_error, load_front_reference
+from ..constants import FLUID, G, SOIL, WALL
+from ..engine.reader import open_run
 
 
 def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike | None,
                         out_png: str | os.PathLike) -> Path:
     """Surge front Z = z/a against T = t sqrt(g/a) of a dam-break run, with the Martin & Moyce
     (1952) data of ``ref_csv`` (None: the packaged file); the legend gives the largest relative error for 0.4 <= T <= 2.5
-    (analysis.front_error: each reference point with its +-0.05 error bar in T)."""
+    (measure.dam_break.front_error: each reference point with its +-0.05 error bar in T)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -56,7 +57,7 @@ def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike 
 
 
 def main(argv=None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m scoursph.plots",
+    ap = argparse.ArgumentParser(prog="python -m scoursph.study.plots",
                                  description="Dam-break surge front against Martin & Moyce (1952).")
     ap.add_argument("run", help="run output (.h5, .h5.part or its directory)")
     ap.add_argument("out_png", help="figure to write")
@@ -213,12 +214,12 @@ def _scour_sd_sw(plt, ds, out):
 def _gradients(plt, ds, out):
     """i_x against i_y (running means over scour.GRADIENT_WINDOW), one curve per case, and
     i_y over time."""
-    from .scour import GRADIENT_WINDOW, _running_mean
+    from ..measure.scour import GRADIENT_WINDOW, running_mean
     fig, grid = _fig(plt, 2)
     for k in range(ds.sizes["case"]):
         t = ds["time"].values
-        ix = _running_mean(t, ds["i_x"].isel(case=k).values, GRADIENT_WINDOW)
-        iy = _running_mean(t, ds["i_y"].isel(case=k).values, GRADIENT_WINDOW)
+        ix = running_mean(t, ds["i_x"].isel(case=k).values, GRADIENT_WINDOW)
+        iy = running_mean(t, ds["i_y"].isel(case=k).values, GRADIENT_WINDOW)
         ok = np.isfinite(ix) & np.isfinite(iy)
         grid[0, 0].plot(ix[ok], iy[ok], "-", lw=1, label=_case_label(ds, k))
         grid[0, 1].plot(t[ok], iy[ok], "-", lw=1, label=_case_label(ds, k))
@@ -245,7 +246,7 @@ def scour_snapshots(h5: str | os.PathLike, out: str | os.PathLike, times=(0.5, 1
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from .seepage import interpolate
+    from ..kernel import shepard
 
     run = open_run(h5)
     cfg = run.config
@@ -265,7 +266,7 @@ def scour_snapshots(h5: str | os.PathLike, out: str | os.PathLike, times=(0.5, 1
         fr = run.frame(k)
         typ, x, y = fr["type"].values, fr["x"].values, fr["y"].values
         vx, vy = fr["vx"].values, fr["vy"].values
-        soil, water, wall = typ == 3, typ == 0, typ == 1
+        soil, water, wall = typ == SOIL, typ == FLUID, typ == WALL
         view = (np.abs(x - xc) < window + 0.05) & (y < z0 + 0.15)
         ax = axes[row, 0]
         ax.scatter(x[wall & view], y[wall & view], s=3, c="0.3", marker="s")
@@ -282,13 +283,13 @@ def scour_snapshots(h5: str | os.PathLike, out: str | os.PathLike, times=(0.5, 1
         sv = soil & view
         if sv.any() and water.any():
             pts = list(zip(x[sv], y[sv]))
-            uw = interpolate(x[water], y[water], vx[water], pts, h)
-            vw = interpolate(x[water], y[water], vy[water], pts, h)
-            fx = 1000.0 * 9.81 * n_por * (uw - vx[sv]) / k_m_s
-            fy = 1000.0 * 9.81 * n_por * (vw - vy[sv]) / k_m_s
+            uw = shepard(x[water], y[water], vx[water], pts, h)
+            vw = shepard(x[water], y[water], vy[water], pts, h)
+            fx = 1000.0 * G * n_por * (uw - vx[sv]) / k_m_s
+            fy = 1000.0 * G * n_por * (vw - vy[sv]) / k_m_s
             ok = np.isfinite(fx) & np.isfinite(fy)
             ax.quiver(x[sv][ok], y[sv][ok], fx[ok], fy[ok], color="tab:red", width=0.002,
-                      scale=40 * 1000.0 * 9.81)
+                      scale=40 * 1000.0 * G)
         ax.set_title("seepage force on the soil, f = gamma_w n (v_w - v_s)/k (arrow of gamma_w = 1/40 cell)",
                      fontsize=8)
         for ax in axes[row]:

@@ -8,17 +8,18 @@ from __future__ import annotations
 import copy
 import hashlib
 import json
+import math
 import re
 from importlib import resources
 from pathlib import Path
-from typing import Any, Iterable, Mapping
+from typing import Any, Callable, Iterable, Mapping
 
 import jsonschema
 import yaml
 
-from .errors import ConfigError
+from ..errors import ConfigError
 
-_SCHEMA = None
+_SCHEMAS: dict[str, dict] = {}
 
 
 class YamlLoader(yaml.SafeLoader):
@@ -36,49 +37,109 @@ def yaml_load(text: str):
     return yaml.load(text, Loader=YamlLoader)
 
 
+def package_schema(name: str) -> dict:
+    """The JSON Schema ``schemas/<name>.schema.yaml`` of the package (read once; do not modify it)."""
+    if name not in _SCHEMAS:
+        _SCHEMAS[name] = yaml_load(resources.files("scoursph").joinpath(f"schemas/{name}.schema.yaml").read_text())
+    return _SCHEMAS[name]
+
+
 def scene_schema() -> dict:
     """The JSON Schema of a scene (``schemas/scene.schema.yaml``)."""
-    global _SCHEMA
-    if _SCHEMA is None:
-        text = resources.files("scoursph").joinpath("schemas/scene.schema.yaml").read_text()
-        _SCHEMA = yaml.safe_load(text)
-    return _SCHEMA
+    return package_schema("scene")
 
 
-def _key(path: Iterable) -> str:
+def dotted_key(path: Iterable) -> str:
+    """The dotted key of a path in a config: ``blocks[0].lo``."""
     parts = []
     for p in path:
         parts.append(f"[{p}]" if isinstance(p, int) else ("." + str(p) if parts else str(p)))
     return "".join(parts) or "<root>"
 
 
-def _describe(err: jsonschema.ValidationError) -> str:
-    path = list(err.absolute_path)
+def describe_error(err: jsonschema.ValidationError, prefix: Iterable = ()) -> str:
+    """A schema violation as ``dotted.key: what is wrong`` (the key behind ``prefix``, the path
+    of the validated section in its config)."""
+    path = list(prefix) + list(err.absolute_path)
     if err.validator == "additionalProperties":
         allowed = sorted(err.schema.get("properties", {}))
         extra = sorted(set(err.instance) - set(allowed))
-        keys = ", ".join(_key(path + [e]) for e in extra)
+        keys = ", ".join(dotted_key(path + [e]) for e in extra)
         return f"{keys}: unknown key (allowed here: {', '.join(allowed)})"
     if err.validator == "required":
-        return f"{_key(path)}: {err.message}"
+        return f"{dotted_key(path)}: {err.message}"
     if err.validator == "enum":
-        return f"{_key(path)}: {err.instance!r} is not one of {err.validator_value}"
-    return f"{_key(path)}: {err.message}"
+        return f"{dotted_key(path)}: {err.instance!r} is not one of {err.validator_value}"
+    return f"{dotted_key(path)}: {err.message}"
 
 
-def _fill_defaults(schema: Mapping, node: Any, root: Mapping) -> Any:
-    """Insert schema defaults into dicts (recursively, following $ref)."""
+def schema_errors(schema: Mapping, instance: Any, prefix: Iterable = ()) -> list[str]:
+    """Every violation of ``schema`` by ``instance`` (a config section at the path ``prefix``),
+    shallowest first, each as ``dotted.key: what is wrong``."""
+    validator = jsonschema.Draft202012Validator(schema)
+    errors = sorted(validator.iter_errors(instance),
+                    key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
+    return [describe_error(e, prefix) for e in errors]
+
+
+def validate(schema: Mapping, instance: Any, prefix: Iterable = ()) -> None:
+    """Raise ConfigError with the first five violations of ``schema`` (see schema_errors)."""
+    errors = schema_errors(schema, instance, prefix)
+    if errors:
+        raise ConfigError("; ".join(errors[:5]))
+
+
+def check_finite(node: Any, prefix: Iterable = ()) -> None:
+    """Raise ConfigError naming the first number in ``node`` that is NaN or infinite."""
+    if isinstance(node, float) and not math.isfinite(node):
+        raise ConfigError(f"{dotted_key(prefix)}: must be a finite number, got {node!r}")
+    items = node.items() if isinstance(node, Mapping) else enumerate(node) if isinstance(node, list) else ()
+    for k, v in items:
+        check_finite(v, [*prefix, k])
+
+
+def _resolve_ref(schema: Mapping, root: Mapping) -> Mapping:
     if "$ref" in schema:
         ref = schema["$ref"].split("/")[-1]
         schema = {**root["$defs"][ref], **{k: v for k, v in schema.items() if k != "$ref"}}
+    return schema
+
+
+def fill_defaults(schema: Mapping, node: Any, root: Mapping | None = None) -> Any:
+    """Insert the schema's defaults into the dicts of ``node`` (recursively, following $ref
+    into ``root``, the whole schema, by default ``schema``); returns the node."""
+    root = schema if root is None else root
+    schema = _resolve_ref(schema, root)
     if isinstance(node, dict):
         for k, sub in schema.get("properties", {}).items():
             if k not in node and "default" in sub:
                 node[k] = copy.deepcopy(sub["default"])
             if k in node:
-                node[k] = _fill_defaults(sub, node[k], root)
+                node[k] = fill_defaults(sub, node[k], root)
     elif isinstance(node, list) and isinstance(schema.get("items"), dict):
-        return [_fill_defaults(schema["items"], v, root) for v in node]
+        return [fill_defaults(schema["items"], v, root) for v in node]
+    return node
+
+
+def schema_defaults(key: str, schema: Mapping | None = None) -> dict:
+    """The defaults of the section at the dotted ``key`` (e.g. ``stop``, ``materials.water.
+    artificial_viscosity``) of a scene (or of ``schema``): what a config that has the section
+    but none of its keys gets.  Read where the resolved config may lack the section itself."""
+    root = scene_schema() if schema is None else schema
+    node = root
+    for part in key.split("."):
+        node = _resolve_ref(node, root).get("properties", {})[part]
+    return fill_defaults(node, {}, root)
+
+
+def section(cfg: Mapping, key: str) -> Mapping:
+    """The section at the dotted ``key`` of a resolved scene config (its schema defaults
+    filled), or its defaults (schema_defaults) when the config has no such section."""
+    node = cfg
+    for part in key.split("."):
+        if not isinstance(node, Mapping) or part not in node:
+            return schema_defaults(key)
+        node = node[part]
     return node
 
 
@@ -188,7 +249,7 @@ def _check_semantics(cfg: dict) -> None:
 
 def has_water(cfg: Mapping) -> bool:
     """Water blocks, or saturated soil / screen blocks (their pore water)."""
-    return any(b["material"] == "water" or b.get("saturated") for b in cfg["blocks"])
+    return any(b["material"] == "water" or b["saturated"] for b in cfg["blocks"])
 
 
 def is_seepage(cfg: Mapping) -> bool:
@@ -212,10 +273,10 @@ def _check_seepage(cfg: dict) -> None:
         if b["material"] == "screen" and not seep:
             raise ConfigError(f"blocks[{i}].material: a screen holds soil back and lets water through; "
                               f"the scene needs soil and water ({b['name']})")
-        if b.get("saturated") and b["material"] not in ("soil", "screen"):
+        if b["saturated"] and b["material"] not in ("soil", "screen"):
             raise ConfigError(f"blocks[{i}].saturated: only soil and screen blocks take saturated "
                               f"({b['name']} is {b['material']})")
-        if "water_level" in b and not (b["material"] == "water" or b.get("saturated")):
+        if "water_level" in b and not (b["material"] == "water" or b["saturated"]):
             raise ConfigError(f"blocks[{i}].water_level: only water and saturated blocks take water_level")
     if not seep and "porosity" in cfg.get("output", {}).get("fields", []):
         raise ConfigError("output.fields: porosity exists only in scenes with soil and water")
@@ -247,9 +308,9 @@ def _check_soil(cfg: dict) -> None:
         for k in ("geostatic", "initial_stress"):
             if b["material"] != "soil" and b.get(k):
                 raise ConfigError(f"blocks[{i}].{k}: only soil blocks take {k} ({b['name']} is {b['material']})")
-        if b.get("geostatic") and "initial_stress" in b:
+        if b["geostatic"] and "initial_stress" in b:
             raise ConfigError(f"blocks[{i}].initial_stress: give geostatic or initial_stress, not both")
-        if b.get("geostatic") and not cfg["gravity"][1] < 0:
+        if b["geostatic"] and not cfg["gravity"][1] < 0:
             raise ConfigError(f"blocks[{i}].geostatic: the geostatic stress needs gravity with g_y < 0")
     soil_fields = {"sxx", "syy", "szz", "sxy", "gamma_max"}
     bad = sorted(soil_fields & set(cfg.get("output", {}).get("fields", []))) if "soil" not in kinds else []
@@ -260,7 +321,7 @@ def _check_soil(cfg: dict) -> None:
 def _check_bodies(cfg: dict) -> None:
     """Rigid bodies: on soil only, thick enough to hide the soil behind them, on the lattice
     (so their particles fill exactly the width used for the mean pressure); overlaps with
-    blocks are found when the particles are built (scene.py)."""
+    blocks are found when the particles are built (builder.py)."""
     bodies = cfg.get("bodies", [])
     if not bodies:
         return
@@ -295,22 +356,38 @@ def _check_bodies(cfg: dict) -> None:
                                       f"particles fill exactly its width ({where})")
 
 
-def _expand_scour(cfg: Mapping) -> dict:
-    """The scene of a scour case {scour: {...}} (scoursph.breakwater.scour_scene)."""
-    from .breakwater import scour_scene
-    extra = sorted(set(cfg) - {"scour"})
+# -- configs that a scene is built from ------------------------------------------------
+# A config {key: {...}} holding one registered key (and nothing else) is not a scene: its scene
+# is built from that section by the builder registered for the key (e.g. "scour", a breakwater
+# scour case: scene/breakwater.py registers it), then validated like any scene.  The builders
+# register themselves, so this module knows none of them.
+SCENE_BUILDERS: dict[str, Callable[[dict], dict]] = {}
+
+
+def register_scene_builder(key: str, build: Callable[[dict], dict]) -> None:
+    """Build the scene of a config {key: section} with ``build(section)`` (a dict); ``build``
+    raises ConfigError naming the key (``key.sub: ...``) when the section is bad."""
+    SCENE_BUILDERS[key] = build
+
+
+def _expand(cfg: Mapping) -> Mapping:
+    """The scene of a config holding a registered key; any other config as it is."""
+    key = next((k for k in SCENE_BUILDERS if k in cfg), None)
+    if key is None:
+        return cfg
+    extra = sorted(set(cfg) - {key})
     if extra:
-        raise ConfigError(f"scour: unknown key in a scene config with {', '.join(extra)} (a scour case config "
-                          f"holds only the key 'scour', its scene is built from it)")
-    case = cfg["scour"]
-    if not isinstance(case, Mapping):
-        raise ConfigError(f"scour: must be a mapping, got {type(case).__name__}")
+        raise ConfigError(f"{key}: unknown key in a scene config with {', '.join(extra)} (a {key} case config "
+                          f"holds only the key '{key}', its scene is built from it)")
+    section = cfg[key]
+    if not isinstance(section, Mapping):
+        raise ConfigError(f"{key}: must be a mapping, got {type(section).__name__}")
     try:
-        return scour_scene(dict(case))
+        return SCENE_BUILDERS[key](dict(section))
+    except ConfigError:
+        raise
     except (ValueError, TypeError) as e:
-        msg = str(e)
-        key = msg.split(":", 1)[0] if msg.startswith("breakwater.") else "scour"
-        raise ConfigError(f"{key}: {msg}") from None
+        raise ConfigError(f"{key}: {e}") from None
 
 
 def resolve_config(cfg: Mapping, overrides: Iterable[str] = ()) -> dict:
@@ -318,14 +395,10 @@ def resolve_config(cfg: Mapping, overrides: Iterable[str] = ()) -> dict:
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"<root>: a scene config must be a mapping, got {type(cfg).__name__}")
     cfg = apply_overrides(dict(cfg), overrides)
-    if "scour" in cfg:  # a breakwater scour case (config/scour/*.yaml): expand it to its scene
-        cfg = _expand_scour(cfg)
+    cfg = _expand(cfg)  # e.g. a breakwater scour case {scour: ...} (config/scour/*.yaml) to its scene
     schema = scene_schema()
-    validator = jsonschema.Draft202012Validator(schema)
-    errors = sorted(validator.iter_errors(cfg), key=lambda e: (len(e.absolute_path), list(map(str, e.absolute_path))))
-    if errors:
-        raise ConfigError("; ".join(_describe(e) for e in errors[:5]))
-    cfg = _fill_defaults(schema, copy.deepcopy(cfg), schema)
+    validate(schema, cfg)
+    cfg = fill_defaults(schema, copy.deepcopy(cfg))
     _check_semantics(cfg)
     return cfg
 
