@@ -69,15 +69,16 @@ def dependency_graph(cc: str, core: Path = CORE) -> dict[str, dict[str, list[str
     return graph
 
 
-def cycles(graph: dict[str, dict]) -> list[list[str]]:
-    """Strongly connected components of more than one module (Tarjan)."""
+def cycles(graph) -> list[list[str]]:
+    """Strongly connected components of more than one node of ``graph`` (node -> the nodes it
+    depends on, any iterable), each sorted (Tarjan).  Also used by check_python_imports.py."""
     index, low, stack, on, out = {}, {}, [], set(), []
 
     def visit(v):
         index[v] = low[v] = len(index)
         stack.append(v)
         on.add(v)
-        for w in graph[v]:
+        for w in sorted(graph[v]):
             if w not in index:
                 visit(w)
                 low[v] = min(low[v], low[w])

@@ -36,6 +36,9 @@ import sys
 from dataclasses import dataclass
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from check_core_layers import cycles  # noqa: E402  (Tarjan, shared with the core check)
+
 PACKAGE_DIR = Path(__file__).resolve().parents[1] / "python" / "scoursph"
 STACK = ("scene", "engine", "measure", "study", "bench", "cli")   # left to right
 LEAVES = ("errors", "reference", "constants", "kernel", "_core", "_build")
@@ -155,38 +158,6 @@ def offence_of(imp: Import, pkg: str) -> str | None:
         return (f"imports {imp.target} to its right: {STACK[a]} may import {', '.join(STACK[:a + 1])} "
                 f"and the leaves, not {STACK[b]}")
     return None
-
-
-def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
-    """Strongly connected components of more than one module (Tarjan)."""
-    index, low, stack, on, out = {}, {}, [], set(), []
-
-    def visit(v):
-        index[v] = low[v] = len(index)
-        stack.append(v)
-        on.add(v)
-        for w in sorted(graph[v]):
-            if w not in index:
-                visit(w)
-                low[v] = min(low[v], low[w])
-            elif w in on:
-                low[v] = min(low[v], index[w])
-        if low[v] == index[v]:
-            comp = []
-            while True:
-                w = stack.pop()
-                on.discard(w)
-                comp.append(w)
-                if w == v:
-                    break
-            if len(comp) > 1:
-                out.append(sorted(comp))
-
-    sys.setrecursionlimit(10000)
-    for v in sorted(graph):
-        if v not in index:
-            visit(v)
-    return out
 
 
 def cycle_path(comp: list[str], graph: dict[str, set[str]]) -> list[str]:
