@@ -20,7 +20,7 @@ CORE_HDR  := $(wildcard core/*.h)
 
 SNAKEMAKE := .venv/bin/snakemake
 
-.PHONY: all setup demo test bench check-asan check-layers check-imports clean distclean study smoke bench-workflow
+.PHONY: all setup demo test test-fast bench check-asan check-layers check-imports clean distclean study smoke bench-workflow
 
 all: study
 
@@ -33,6 +33,10 @@ demo: setup
 
 test: setup
 	$(PY) -m pytest -q tests
+
+# The development loop: everything but the modules marked slow (pytest -m "not slow").
+test-fast: setup
+	$(PY) -m pytest -q -m "not slow" tests
 
 bench: setup
 	$(PY) -m scoursph bench $(BENCH_ARGS)

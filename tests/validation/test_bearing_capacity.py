@@ -18,6 +18,8 @@ import pytest
 
 from scoursph.measure.bearing import CONFIG, cohesive_prandtl, measure, ultimate_pressure
 
+pytestmark = pytest.mark.slow  # over ~30 s: left out of `make test-fast`
+
 B = 0.07
 
 

@@ -20,6 +20,8 @@ import scoursph
 
 from .reference import CONFIG, load_csv, report_order, shepard
 
+pytestmark = pytest.mark.slow  # over ~30 s: left out of `make test-fast`
+
 
 @pytest.mark.parametrize("spacing", [0.025, pytest.param(0.02, marks=pytest.mark.slow)])
 def test_cavity_centrelines(spacing, record_property):

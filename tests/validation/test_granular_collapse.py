@@ -80,6 +80,8 @@ from scoursph.measure.collapse import deposit_front
 
 from .reference import CONFIG, power_law
 
+pytestmark = pytest.mark.slow  # over ~30 s: left out of `make test-fast`
+
 L0, H0, DX = 0.2, 0.1, 0.0025
 T_END, SAMPLE = 0.9, 0.02
 T_FAILURE, GAMMA_PLASTIC = 0.05, 0.05

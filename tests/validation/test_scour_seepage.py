@@ -1,6 +1,6 @@
 """Steady seepage through the breakwater mound of the scour scenes (config/scour, scoursph.scene.breakwater)
 against an independent reference: the finite-volume Laplace solution of the same geometry
-(tests/validation/mound_seepage_reference.py).  Its solver is the sheet-pile validation's
+(tests/validation/reference/mound_seepage.py).  Its solver is the sheet-pile validation's
 (checked there against the conformal-mapping closed form) generalised to polygons; it reproduces
 that solver on the sheet-pile layer to round-off (tested below).
 
@@ -33,9 +33,11 @@ import pytest
 
 from scoursph.scene.breakwater import Breakwater
 
-from .mound_seepage_reference import LaplaceMound, LaplaceSeepage
+from .reference.mound_seepage import LaplaceMound, LaplaceSeepage
 from .scour_runs import run_cases, start_up_mean
-from .sheetpile_reference import LaplaceSheetPile
+from .reference.sheetpile import LaplaceSheetPile
+
+pytestmark = pytest.mark.slow  # over ~30 s: left out of `make test-fast`
 
 DX = 0.005
 RUNS = ("B1", "D", "A")

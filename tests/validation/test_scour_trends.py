@@ -28,6 +28,8 @@ from scoursph.engine.reader import open_run
 
 from .scour_runs import run_cases, start_up_mean
 
+pytestmark = pytest.mark.slow  # over ~30 s: left out of `make test-fast`
+
 CASES = ("A", "B1", "B2", "C", "D")
 # the five cases as shipped, and B1's seepage without the overtopping (same phases, no jet)
 RUNS = {**{c: (c, ()) for c in CASES}, "B1_no_jet": ("B1", ("--set", "scour.overflow_flux=0"))}
@@ -153,7 +155,7 @@ def test_upward_gradient_is_lower_without_head_or_with_countermeasures(runs, cas
 def test_steady_seepage_gradient_is_lower_without_head(runs):
     """i_y in the steady seepage before the overtopping (no jet), where it is the seepage's own:
     without the head difference it is lower.  The countermeasures are not checked here: in the
-    Laplace solution of the mound (mound_seepage_reference.py, test_scour_seepage.py) the raised
+    Laplace solution of the mound (reference/mound_seepage.py, test_scour_seepage.py) the raised
     layer lowers the steady i_y under the shoulder by less than this module's 0.02 noise, and
     the sheet pile raises it, since the seepage turns up round the pile's tip at CH2."""
     lower(runs, "i_y_seepage", "A", "B1")

@@ -18,6 +18,8 @@ from scoursph.measure import seepage
 
 from .reference import CONFIG
 
+pytestmark = pytest.mark.slow  # over ~30 s: left out of `make test-fast`
+
 G, RHO_W, RHO_SAT, N = 9.81, 1000.0, 2008.0, 0.4
 GAMMA_PRIME = (RHO_SAT - RHO_W) * G
 I_C = (RHO_SAT - RHO_W) / RHO_W

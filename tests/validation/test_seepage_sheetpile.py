@@ -21,7 +21,7 @@ measured: the Darcy flux through the prism, q / k with q the mean vertical veloc
 minus soil particles in it (its box mean equals the same i_p for the reference, Darcy's law).
 
 Reference: a finite-volume solution of Laplace's equation for the head in exactly this geometry
-(tests/validation/sheetpile_reference.py: the finite layer and length, the 2 cm thick pile, the
+(tests/validation/reference/sheetpile.py: the finite layer and length, the 2 cm thick pile, the
 surface heads), an independent numerical reference, per unit head difference and scaled by the
 head difference the SPH run holds.  Its solver is checked here against the closed-form
 conformal-mapping solution of a thin pile in a layer of finite depth (Polubarinova-Kochina 1962,
@@ -50,8 +50,10 @@ import scoursph
 from scoursph.measure import seepage
 
 from .reference import CONFIG
-from .sheetpile_reference import (LaplaceSheetPile, elliptic_k, thin_pile_exit_gradient_face,
+from .reference.sheetpile import (LaplaceSheetPile, elliptic_k, thin_pile_exit_gradient_face,
                                   thin_pile_exit_gradient_mean, thin_pile_stream_function)
+
+pytestmark = pytest.mark.slow  # over ~30 s: left out of `make test-fast`
 
 SCENE = CONFIG / "validation" / "seepage_sheetpile.yaml"
 DX, K = 0.01, 1e-3                             # the issue's spacing [m], permeability [m s-1]
@@ -144,7 +146,7 @@ def control():
 @pytest.fixture(scope="module")
 def reference():
     """Prism gradient per unit head difference of the scene's geometry (finite-volume Laplace,
-    1.25 mm cells, within 0.5 % of the converged value: sheetpile_reference.py)."""
+    1.25 mm cells, within 0.5 % of the converged value: reference/sheetpile.py)."""
     fv = LaplaceSheetPile(LENGTH, T, X_UP, X_DN, D, h_up=1.0, h_down=0.0, cell=0.00125)
     return dict(i_dn=fv.line_mean(T - D, X_DN, X_DN + B) / D, i_up=(1.0 - fv.line_mean(T - D, X_UP - B, X_UP)) / D,
                 flow=fv.flow())

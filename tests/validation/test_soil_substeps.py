@@ -15,6 +15,8 @@ import scoursph
 from . import test_seepage as ts
 from .reference import CONFIG
 
+pytestmark = pytest.mark.slow  # over ~30 s: left out of `make test-fast`
+
 STIFF = ["materials.soil.young_modulus=1.0e+7"]
 SUBSTEPS = ["time.soil_substeps=4"]
 

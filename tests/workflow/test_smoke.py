@@ -12,6 +12,8 @@ from scoursph.study.design import Study
 
 from .conftest import REPO, snakemake, study_config
 
+pytestmark = pytest.mark.slow  # over ~30 s: left out of `make test-fast`
+
 
 def read_csv(p):
     with open(p, newline="") as f:

@@ -9,6 +9,8 @@ from scoursph.engine.simulation import set_threads
 
 from scenes import box_scene
 
+pytestmark = pytest.mark.slow  # over ~30 s: left out of `make test-fast`
+
 DX = 0.01
 
 

@@ -1,5 +1,6 @@
-"""Readers for the published reference data that the package carries (scoursph.reference; each
-file names its source in its header)."""
+"""The validations' references: readers for the published reference data that the package
+carries (scoursph.reference; each file names its source in its header), the observed-order
+report, and (modules beside this one) the finite-volume Laplace solvers of the seepage cases."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -10,7 +11,7 @@ from scoursph import reference
 from scoursph.reference import load_reference_csv
 from scoursph.kernel import shepard  # noqa: F401
 
-REPO = Path(__file__).resolve().parents[2]
+REPO = Path(__file__).resolve().parents[3]
 CONFIG = REPO / "config"
 
 

@@ -10,7 +10,7 @@ import yaml
 import scoursph
 from scoursph import ConfigError, load_config, resolve_config
 
-from scenes import DAM_BREAK_YAML, tank_scene
+from scenes import DAM_BREAK_YAML, REPO, tank_scene
 
 
 def assert_rejected(tmp_path, cfg, *names, overrides=()):
@@ -235,7 +235,7 @@ def test_startup_permeability_refused_when_out_of_range(tmp_path):
     """materials.soil.permeability.startup: factor >= 1 and end >= 0 (schema, naming the key), in
     the C core too; a scour case's raised start-up must end by the overtopping."""
     from scoursph.scene.breakwater import scour_scene
-    cfg = load_config(Path(__file__).resolve().parents[1] / "config" / "scour" / "B1.yaml")
+    cfg = load_config(REPO / "config" / "scour" / "B1.yaml")
     cfg["materials"]["soil"]["permeability"]["startup"] = dict(factor=0.5, end=0.1)
     assert_rejected(tmp_path, cfg, "permeability", "factor")
     with pytest.raises(ValueError, match="startup_end"):
