@@ -1,8 +1,8 @@
 /*
  * api.c -- the life cycle of a simulation behind the public API (scoursph.h): create,
- * configure, allocate, destroy; fields by name; probes, gauges and threads; the refresh of
- * derived fields before an output frame.  It sits above every module it calls: the storage
- * (sim.c), the parameter checks (params.c), the physics and the output.
+ * configure, allocate, prepare, destroy; fields by name; probes, gauges and threads; the
+ * refresh of derived fields before an output frame.  It sits above every module it calls: the
+ * storage (sim.c), the parameter checks (params.c), the physics, the integrator and the output.
  */
 #include <math.h>
 #include <stdlib.h>
@@ -21,6 +21,7 @@
 #include "pair_views.h"
 #include "probes.h"
 #include "gauges.h"
+#include "integrator_leapfrog.h"
 
 const char *sph_errmsg(const struct sim *s) { return s ? s->errmsg : "no simulation"; }
 
@@ -185,4 +186,23 @@ int sph_output_frame(struct sim *s)
     fluid_wcsph_eos(s); /* pressure of the stored (not the predicted) density */
     if (s->par.soil) soil_sph_pressure(s);
     return output_hdf5_write_frame(s);
+}
+
+/* Prepare a configured scene with its particles for stepping: the modules first (bodies,
+ * emitters, the driven soil, the coupling and its pair views), then the integrator's start. */
+int sph_prepare(struct sim *s)
+{
+    if (!s->configured || s->n <= 0) return sim_error(s, SPH_ESTATE, "sph_prepare: configure and allocate first");
+    int rc = integrator_check_particles(s);
+    if (!rc && s->par.n_bodies > 0) rc = rigid_body_prepare(s);
+    if (!rc && (s->par.n_emitters > 0 || s->par.n_outflows > 0)) rc = emitter_prepare(s);
+    if (!rc && s->par.soil && s->par.soil_drive)
+        for (long i = 0; i < s->n; i++)
+            if (s->type[i] == SPH_SOIL) soil_sph_drive(s, i);
+    if (!rc && s->par.seepage && !s->seep) rc = coupling_seepage_init(s);
+    if (!rc && s->par.seepage && !s->views) rc = pair_views_init(s);
+    if (!rc) rc = integrator_start(s);
+    if (rc) return rc;
+    s->prepared = 1;
+    return 0;
 }

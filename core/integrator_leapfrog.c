@@ -49,6 +49,7 @@
 #include "pair_views.h"
 #include "integrator_substeps.h"
 #include "step_checks.h"
+#include "integrator_leapfrog.h"
 
 /* Evaluate rates at the current (predicted) state: ghosts, cells, density, pressure, forces. */
 static int evaluate_rates(struct sim *s)
@@ -321,18 +322,11 @@ static int init_grid(struct sim *s)
     return 0;
 }
 
-int sph_prepare(struct sim *s)
+int integrator_check_particles(struct sim *s) { return check_particles(s); }
+
+int integrator_start(struct sim *s)
 {
-    if (!s->configured || s->n <= 0) return sim_error(s, SPH_ESTATE, "sph_prepare: configure and allocate first");
-    int rc = check_particles(s);
-    if (!rc && s->par.n_bodies > 0) rc = rigid_body_prepare(s);
-    if (!rc && (s->par.n_emitters > 0 || s->par.n_outflows > 0)) rc = emitter_prepare(s);
-    if (!rc && s->par.soil && s->par.soil_drive)
-        for (long i = 0; i < s->n; i++)
-            if (s->type[i] == SPH_SOIL) soil_sph_drive(s, i);
-    if (!rc && s->par.seepage && !s->seep) rc = coupling_seepage_init(s);
-    if (!rc && s->par.seepage && !s->views) rc = pair_views_init(s);
-    if (!rc) rc = init_grid(s);
+    int rc = init_grid(s);
     if (!rc) rc = reorder(s);
     if (!rc) rc = evaluate_rates(s);
     if (!rc && sim_multirate(s)) integrator_substeps_start(s); /* fbar = af at the start */
@@ -347,7 +341,6 @@ int sph_prepare(struct sim *s)
                          "elastic 0.25 h/c_p (or the soil AV viscous limit) = %g)",
                          s->par.dt_fixed, dt, s->par.cfl, lim[0], lim[1], lim[2], lim[3]);
     s->dt = s->par.dt_fixed > 0.0 ? s->par.dt_fixed : dt;
-    s->prepared = 1;
     return 0;
 }
 
