@@ -167,7 +167,7 @@ properties:
           against a reference (by default Martin & Moyce 1952). scour: a breakwater scour case's
           scour depth SD and width SW, soil surface profile, probe pressures and hydraulic
           gradients i_x, i_y over time, and their maxima over the overtopping
-          (scoursph.scour.scour_dataset)
+          (scoursph.measure.scour.scour_dataset)
     allOf:
       - if: {required: [quantity], properties: {quantity: {const: dam_break_front}}}
         then: {$ref: "#/$defs/measure_dam_break_front"}
