@@ -5,9 +5,7 @@
 #ifndef SCOURSPH_BOUNDARY_GHOSTS_H
 #define SCOURSPH_BOUNDARY_GHOSTS_H
 
-#include "scoursph.h"
-
-struct sim;
+#include "sim.h"
 
 /* Replace all ghosts by images of the particles within the kernel support of a ghost side. */
 int boundary_ghosts_build(struct sim *s);
@@ -29,6 +27,21 @@ static inline void boundary_reflect_at_mirror_sides(const struct sph_params *p, 
         if (p->side_lo[a] == SPH_SIDE_FREE_SLIP && *c[a] < lo[a] - tol) { *c[a] = 2.0 * lo[a] - *c[a]; *v[a] = -*v[a]; }
         if (p->side_hi[a] == SPH_SIDE_FREE_SLIP && *c[a] > hi[a] + tol) { *c[a] = 2.0 * hi[a] - *c[a]; *v[a] = -*v[a]; }
     }
+}
+
+/* The end of a drift of particle i to (x, y) with half-step velocity (vhx, vhy): reflected at
+ * the free-slip sides, then stored.  1 when it lies more than tol outside the domain box (the
+ * caller stops the run). */
+static inline int boundary_store_drift(struct sim *s, long i, double x, double y, double vhx, double vhy,
+                                       double tol)
+{
+    const double *lo = s->par.domain_lo, *hi = s->par.domain_hi;
+    boundary_reflect_at_mirror_sides(&s->par, &x, &y, &vhx, &vhy, tol);
+    s->vxh[i] = vhx;
+    s->vyh[i] = vhy;
+    s->x[i] = x;
+    s->y[i] = y;
+    return !(x >= lo[0] - tol && x <= hi[0] + tol && y >= lo[1] - tol && y <= hi[1] + tol);
 }
 
 #endif

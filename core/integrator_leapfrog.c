@@ -234,16 +234,11 @@ static int kick_drift(struct sim *s, double dt)
         double y = s->y[i] + dt * (vhy + (xs ? s->xsy[i] : 0.0));
         if (per_x) { if (x >= hi[0]) x -= hi[0] - lo[0]; else if (x < lo[0]) x += hi[0] - lo[0]; }
         if (per_y) { if (y >= hi[1]) y -= hi[1] - lo[1]; else if (y < lo[1]) y += hi[1] - lo[1]; }
-        boundary_reflect_at_mirror_sides(&s->par, &x, &y, &vhx, &vhy, tol);
-        s->vxh[i] = vhx;
-        s->vyh[i] = vhy;
-        s->x[i] = x;
-        s->y[i] = y;
-        if (!(x >= lo[0] - tol && x <= hi[0] + tol && y >= lo[1] - tol && y <= hi[1] + tol) && i > first_out)
-            first_out = i;
-        /* predicted full-step values for the rate evaluation (coupling: v + dt a + dv(dt)) */
-        s->vx[i] = vhx + half * s->ax[i] + (dpx ? dpx[i] - cx : 0.0);
-        s->vy[i] = vhy + half * s->ay[i] + (dpy ? dpy[i] - cy : 0.0);
+        if (boundary_store_drift(s, i, x, y, vhx, vhy, tol) && i > first_out) first_out = i;
+        /* predicted full-step values for the rate evaluation (coupling: v + dt a + dv(dt)), from
+         * the stored half-step velocity (reflected at a free-slip side) */
+        s->vx[i] = s->vxh[i] + half * s->ax[i] + (dpx ? dpx[i] - cx : 0.0);
+        s->vy[i] = s->vyh[i] + half * s->ay[i] + (dpy ? dpy[i] - cy : 0.0);
         if (cont) {
             s->rhoh[i] = s->rho[i] + half * s->drho[i];
             s->rho[i] = s->rhoh[i] + half * s->drho[i];

@@ -65,7 +65,7 @@ static void split_kick_acceleration(struct sim *s)
 static int soil_substep_drift(struct sim *s, double d)
 {
     const long n = s->n;
-    const double half = 0.5 * d, *lo = s->par.domain_lo, *hi = s->par.domain_hi, tol = 0.5 * s->par.dx;
+    const double half = 0.5 * d, tol = 0.5 * s->par.dx;
     long first_out = -1;
 #pragma omp parallel for schedule(static, 64) reduction(max : first_out)
     for (long i = 0; i < n; i++) {
@@ -73,15 +73,9 @@ static int soil_substep_drift(struct sim *s, double d)
         const double fx = s->afx[i] - s->kax[i], fy = s->afy[i] - s->kay[i];
         double vhx = s->vx[i] + half * fx, vhy = s->vy[i] + half * fy;
         double x = s->x[i] + d * vhx, y = s->y[i] + d * vhy;
-        boundary_reflect_at_mirror_sides(&s->par, &x, &y, &vhx, &vhy, tol);
-        s->vxh[i] = vhx;
-        s->vyh[i] = vhy;
-        s->x[i] = x;
-        s->y[i] = y;
-        if (!(x >= lo[0] - tol && x <= hi[0] + tol && y >= lo[1] - tol && y <= hi[1] + tol) && i > first_out)
-            first_out = i;
-        s->vx[i] = vhx + half * fx;
-        s->vy[i] = vhy + half * fy;
+        if (boundary_store_drift(s, i, x, y, vhx, vhy, tol) && i > first_out) first_out = i;
+        s->vx[i] = s->vxh[i] + half * fx; /* the stored (reflected) half-step velocity */
+        s->vy[i] = s->vyh[i] + half * fy;
         s->rhoh[i] = s->rho[i] + half * s->drho[i];
         s->rho[i] = s->rhoh[i] + half * s->drho[i];
     }

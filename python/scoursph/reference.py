@@ -27,18 +27,22 @@ from .errors import ConfigError
 DAM_BREAK_FRONT = "martin_moyce_1952_front.csv"
 
 
+def _folder():
+    return resources.files("scoursph") / "data" / "reference"
+
+
 def names() -> list[str]:
     """The packaged reference files, sorted."""
-    folder = resources.files("scoursph") / "data" / "reference"
-    return sorted(p.name for p in folder.iterdir() if p.is_file())
+    return sorted(p.name for p in _folder().iterdir() if p.is_file())
 
 
 def path(name: str) -> Path:
-    """Filesystem path of the packaged reference file ``name`` (one of :func:`names`)."""
+    """Filesystem path of the packaged reference file ``name`` (one of :func:`names`).  The
+    package carries a compiled extension, so it is installed as files, never imported from a
+    zip: its data are real paths that stay valid after this returns."""
     if name not in names():
         raise ConfigError(f"no packaged reference data '{name}' (packaged: {', '.join(names())})")
-    with resources.as_file(resources.files("scoursph") / "data" / "reference" / name) as p:
-        return Path(p)
+    return Path(os.fspath(_folder() / name))
 
 
 def resolve(value: str | os.PathLike, root: str | os.PathLike = ".", key: str = "reference") -> Path:
