@@ -7,12 +7,13 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
+import scoursph
 from scoursph import reference
 from scoursph.errors import ConfigError
 from scoursph.study.design import Study, config_errors
 
 # the study schema is package data (config/schemas/config.schema.yaml links to it)
-SCHEMA = str(Path(reference.__file__).parent / "schemas" / "study.schema.yaml")
+SCHEMA = str(Path(scoursph.__file__).parent / "schemas" / "study.schema.yaml")
 # the interpreter running Snakemake (with scoursph installed) runs the shell commands too
 PYTHON = sys.executable
 
