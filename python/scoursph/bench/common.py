@@ -22,17 +22,35 @@ def find(path: str | os.PathLike | None, default: str) -> Path:
     return p if p.exists() else REPO / default
 
 
-def timed_advance(sim: Simulation, window: float) -> dict:
-    """Step ``sim`` to t = window without output: threads, particles, steps, wall time and
-    particle-steps/s over the stepping, and whether it stayed stable."""
+def time_stepping(sim: Simulation, *, window: float | None = None, steps: int | None = None,
+                  warmup: int = 0) -> dict:
+    """The one timing of every benchmark: step ``sim`` with output off, either to t = ``window``
+    or ``steps`` steps after ``warmup`` untimed ones (first touch of the arrays, caches).
+    Threads, particles, timed steps, simulated time, wall time of the timed stepping alone
+    (Simulation.wall_time), particle-steps/s = real particles (moving + wall) x steps / wall, as
+    PySPH and DualSPHysics count it, its inverse (cost per particle-step) and whether it stayed
+    stable."""
+    if (window is None) == (steps is None):
+        raise ValueError("time_stepping: give either window or steps")
     status = "ok"
+    w0 = s0 = 0
     try:
-        sim.advance_to(window)
+        if warmup:
+            sim.step(warmup)
+        w0, s0 = sim.wall_time, sim.steps
+        sim.advance_to(window) if window is not None else sim.step(steps)
     except SimulationUnstable as e:
         status = f"unstable: {e}"
-    wall = sim.wall_time
-    return dict(threads=set_threads(None), particles=sim.n, steps=sim.steps, sim_time=sim.time, wall_s=wall,
-                particle_steps_per_s=sim.n * sim.steps / wall if wall else None, status=status)
+    wall, n_steps = sim.wall_time - w0, sim.steps - s0
+    rate = sim.n * n_steps / wall if wall > 0 else None
+    return dict(threads=set_threads(None), particles=sim.n, steps=n_steps, sim_time=sim.time, wall_s=wall,
+                particle_steps_per_s=rate, cost_per_particle_step_s=1.0 / rate if rate else None, status=status)
+
+
+def time_scene(config: str | os.PathLike | dict, overrides: list, threads: int, **how) -> dict:
+    """Build the scene ``config`` with ``overrides`` on ``threads`` threads and time it
+    (time_stepping with ``how``: window, or steps and warmup)."""
+    return time_stepping(Simulation(config, overrides, threads=threads), **how)
 
 
 def load_average() -> list | None:

@@ -24,7 +24,7 @@ from ..engine.simulation import Simulation, set_threads
 from ..errors import SimulationUnstable
 from ..measure.dam_break import dambreak_scales, front_error, front_position, load_front_reference
 from ..scene.config import load_config
-from .common import find, load_average, machine, timed_advance
+from .common import find, load_average, machine, time_stepping
 
 SIZES = (3600, 14400, 57600)
 SEEPAGE_SPACINGS = (0.01, 0.005)   # coupled Darcy permeameter (config/validation/seepage_darcy.yaml)
@@ -48,7 +48,7 @@ def time_window(config: Path, dx: float, threads: int, window: float) -> dict:
     """Step the first `window` seconds without output; speed of the stepping."""
     sim = _make(config, dx, threads)
     n_fluid = int(sim.diagnostics()["n_fluid"])
-    return dict(spacing=dx, fluid=n_fluid, **timed_advance(sim, window))
+    return dict(spacing=dx, fluid=n_fluid, **time_stepping(sim, window=window))
 
 
 def full_run(config: Path, dx: float, t_end_T: float, ref: tuple | None) -> dict:

@@ -19,7 +19,7 @@ from typing import Callable, Sequence
 
 from ..engine.simulation import Simulation, set_threads
 from ..scene.breakwater import scour_defaults
-from .common import best, find, load_average, machine, timed_advance
+from .common import best, find, load_average, machine, time_stepping
 
 CASE_SECONDS = scour_defaults()["seepage_time"] + scour_defaults()["overflow_time"]
 
@@ -47,7 +47,7 @@ def run_scour_bench(case: str = "B1", spacing: float = 0.005, substeps: Sequence
                     sim = Simulation(config, [f"scour.spacing={spacing!r}", f"scour.soil_substeps={k}",
                                               f"scour.seepage_time={jet_start!r}"], threads=nt)
                     rows[k].append(dict(soil_substeps=k, water=int(sim.diagnostics()["n_fluid"]),
-                                        **timed_advance(sim, window)))
+                                        **time_stepping(sim, window=window)))
             for k in substeps:
                 r = best(rows[k])
                 rate = r["sim_time"] / r["wall_s"] if r["wall_s"] else None

@@ -28,7 +28,7 @@ from ..errors import SimulationUnstable
 from ..measure.collapse import deposit_front
 from ..measure.dam_break import dambreak_scales
 from ..scene.config import load_config
-from .common import best, find, load_average, machine, timed_advance
+from .common import best, find, load_average, machine, time_stepping
 from .dam_break import FULL_THREADS, spacing_for
 
 SPACINGS = (0.0025, 0.00125)
@@ -80,10 +80,10 @@ def run_soil_bench(spacings: Sequence[float] = SPACINGS, threads: Sequence[int] 
                         f"({k + 1}/{repeat})")
                     sim = Simulation(config, [f"particles.spacing={dx!r}"], threads=nt)
                     n_soil = int(np.sum(sim.type == SOIL))
-                    soil_rows.append(dict(spacing=dx, soil=n_soil, **timed_advance(sim, window)))
+                    soil_rows.append(dict(spacing=dx, soil=n_soil, **time_stepping(sim, window=window)))
                     log(f"bench --soil: timing dam break with {n_soil} fluid particles on {nt} thread(s)")
                     wsim = Simulation(water, [f"particles.spacing={spacing_for(n_soil, width)!r}"], threads=nt)
-                    water_rows.append(dict(timed_advance(wsim, 2.0 * window), fluid=int(wsim.diagnostics()["n_fluid"])))
+                    water_rows.append(dict(time_stepping(wsim, window=2.0 * window), fluid=int(wsim.diagnostics()["n_fluid"])))
                 soil_row, water_row = best(soil_rows), best(water_rows)
                 s, w = soil_row["particle_steps_per_s"], water_row["particle_steps_per_s"]
                 result["timing"].append(dict(soil_row, water=water_row, ratio=s / w if s and w else None,

@@ -3,10 +3,8 @@ break, config/dam_break.yaml), a soil scene (the granular collapse,
 config/validation/granular_collapse.yaml) and a coupled water-soil scene (the falling-head
 permeameter, config/validation/seepage_darcy.yaml) at several sizes on each thread count.
 
-Each run builds the scene at one spacing, takes WARMUP steps untimed (first-touch, caches),
-then times ``steps`` steps with output off: particle-steps/s = real particles (moving + wall)
-x steps / stepping wall time (Simulation.wall_time), as bench/dam_break.py, PySPH and DualSPHysics
-count it.  Cost per particle-step is its inverse.
+Each run builds the scene at one spacing, takes WARMUP steps untimed, then times ``steps``
+steps with output off (bench.common.time_stepping, the timing of every benchmark).
 """
 from __future__ import annotations
 
@@ -14,28 +12,12 @@ import datetime as _dt
 from pathlib import Path
 from typing import Callable, Sequence
 
-from ..engine.simulation import Simulation, set_threads
-from ..errors import SimulationUnstable
-from .common import find, load_average, machine
+from ..engine.simulation import set_threads
+from .common import find, load_average, machine, time_scene
 
 WARMUP = 10
 SCENES = {"water": "config/dam_break.yaml", "soil": "config/validation/granular_collapse.yaml",
           "coupled": "config/validation/seepage_darcy.yaml"}
-
-
-def time_steps(config: Path, spacing: float, threads: int, steps: int) -> dict:
-    sim = Simulation(config, [f"particles.spacing={spacing!r}"], threads=threads)
-    status = "ok"
-    try:
-        sim.step(WARMUP)
-        w0, s0 = sim.wall_time, sim.steps
-        sim.step(steps)
-    except SimulationUnstable as e:
-        return dict(spacing=spacing, threads=threads, particles=sim.n, status=f"unstable: {e}")
-    wall, n_steps = sim.wall_time - w0, sim.steps - s0
-    rate = sim.n * n_steps / wall if wall > 0 else None
-    return dict(spacing=spacing, threads=set_threads(None), particles=sim.n, steps=n_steps, wall_s=wall,
-                particle_steps_per_s=rate, cost_per_particle_step_s=1.0 / rate if rate else None, status=status)
 
 
 def run_speed(water_spacings: Sequence[float], soil_spacings: Sequence[float], threads: Sequence[int] = (1, 2),
@@ -51,7 +33,9 @@ def run_speed(water_spacings: Sequence[float], soil_spacings: Sequence[float], t
             for dx in spacings:
                 for nt in threads:
                     log(f"bench_speed: {scene} dx = {dx:g} m on {nt} thread(s), {steps} steps")
-                    result["runs"].append(dict(scene=scene, config=str(config), **time_steps(config, dx, nt, steps)))
+                    result["runs"].append(dict(scene=scene, config=str(config), spacing=dx,
+                                               **time_scene(config, [f"particles.spacing={dx!r}"], nt,
+                                                            steps=steps, warmup=WARMUP)))
     finally:
         set_threads(before)
     result["machine"]["load_average_end"] = load_average()
