@@ -15,6 +15,7 @@
 #include "output_hdf5.h"
 #include "rigid_body.h"
 #include "emitter.h"
+#include "open_boundary.h"
 #include "coupling_seepage.h"
 #include "fluid_wcsph.h"
 #include "soil_sph.h"
@@ -40,6 +41,7 @@ void sph_destroy(struct sim *s)
     pair_views_free(s);
     rigid_body_free(s);
     emitter_free(s);
+    open_boundary_free(s);
     sim_free_storage(s);
     free(s);
 }
@@ -61,9 +63,11 @@ int sph_configure(struct sim *s, const struct sph_params *p)
     }
     rigid_body_free(s);
     emitter_free(s);
+    open_boundary_free(s);
     if (p->n_bodies > 0 && !(s->bodies = calloc((size_t)p->n_bodies, sizeof *s->bodies)))
         return sim_error(s, SPH_ENOMEM, "sph_configure: out of memory for %d bodies", p->n_bodies);
     if ((rc = emitter_configure(s))) return rc;
+    if ((rc = open_boundary_configure(s))) return rc;
     s->configured = 1;
     return 0;
 }
@@ -189,13 +193,14 @@ int sph_output_frame(struct sim *s)
 }
 
 /* Prepare a configured scene with its particles for stepping: the modules first (bodies,
- * emitters, the driven soil, the coupling and its pair views), then the integrator's start. */
+ * emitters, open boundaries, the driven soil, the coupling and its pair views), then the integrator's start. */
 int sph_prepare(struct sim *s)
 {
     if (!s->configured || s->n <= 0) return sim_error(s, SPH_ESTATE, "sph_prepare: configure and allocate first");
     int rc = integrator_check_particles(s);
     if (!rc && s->par.n_bodies > 0) rc = rigid_body_prepare(s);
     if (!rc && (s->par.n_emitters > 0 || s->par.n_outflows > 0)) rc = emitter_prepare(s);
+    if (!rc && s->par.n_open_boundaries > 0) rc = open_boundary_prepare(s);
     if (!rc && s->par.soil && s->par.soil_drive)
         for (long i = 0; i < s->n; i++)
             if (s->type[i] == SPH_SOIL) soil_sph_drive(s, i);

@@ -24,6 +24,7 @@
 #include <unistd.h>
 #include "sim.h"
 #include "emitter.h"
+#include "open_boundary.h"
 #include "rigid_body.h"
 #include "probes.h"
 
@@ -48,6 +49,9 @@ static int ckpt_scalars(struct sim *s, struct ckpt_scalar *c)
         c[k++] = (struct ckpt_scalar){ "emitters", s->emitters, (size_t)s->par.n_emitters * sizeof *s->emitters };
     if (s->par.n_outflows > 0)
         c[k++] = (struct ckpt_scalar){ "outflows", s->outflows, (size_t)s->par.n_outflows * sizeof *s->outflows };
+    if (s->par.n_open_boundaries > 0) /* open boundaries (counts) */
+        c[k++] = (struct ckpt_scalar){ "open_boundaries", s->open,
+                                       (size_t)s->par.n_open_boundaries * sizeof *s->open };
     if (s->par.n_bodies > 0)
         c[k++] = (struct ckpt_scalar){ "bodies", s->bodies, (size_t)s->par.n_bodies * sizeof *s->bodies };
     if (s->probe_acc) /* time-averaged probes: the sums of the interval in progress */

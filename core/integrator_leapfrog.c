@@ -17,7 +17,8 @@
  * kinematic driver (params.soil_drive) their velocity is set to (shear_rate y, 0) at every
  * kick instead, so they move in simple shear and only their stress evolves.  Rigid bodies
  * (rigid_body.c) drift with their prescribed velocity after the soil, x^{n+1} = x^n + dt v_b.
- * Emitters and outflows (emitter.c) insert and remove water particles after the drift.
+ * Emitters and outflows (emitter.c) insert and remove water particles after the drift, and so
+ * do the open boundaries' buffer bands (open_boundary.c), whose particles keep the band's state.
  *
  * Water-soil coupling (coupling_seepage.c, scenes with par.seepage): the seepage drag is not in
  * a; each kick adds the velocity change of its backward-Euler pair solve (v + tau a in, the
@@ -44,6 +45,7 @@
 #include "fluid_wcsph.h"
 #include "soil_sph.h"
 #include "emitter.h"
+#include "open_boundary.h"
 #include "rigid_body.h"
 #include "coupling_seepage.h"
 #include "pair_views.h"
@@ -86,6 +88,7 @@ static int evaluate_rates(struct sim *s)
     if (s->par.soil && (rc = soil_sph_rates(s))) return rc;
     if (sim_multirate(s)) integrator_substeps_own_forces(s);
     if (coupled) coupling_seepage_soil(s);
+    if (s->par.n_open_boundaries > 0) open_boundary_after_rates(s); /* the bands keep their own state */
     return 0;
 }
 
@@ -341,7 +344,8 @@ int integrator_start(struct sim *s)
 
 /* One step dt, in either mode (multi-rate: integrator_substeps.c enters at the marked points):
  * first kick and drift; the soil substeps; prescribed rigid motion (rigid_body.c; never
- * with substeps, params.c); emitters and outflows (emitter.c); the clock; a reorder every
+ * with substeps, params.c); emitters and outflows (emitter.c); open boundaries
+ * (open_boundary.c); the clock; a reorder every
  * reorder_every steps; the rates at the new state; second kick and the state checks;
  * time-averaged probes (probes.c); the next dt. */
 static int one_step(struct sim *s, double dt)
@@ -352,6 +356,7 @@ static int one_step(struct sim *s, double dt)
     if (rc) return rc;
     if (s->par.n_bodies > 0) rigid_body_move(s, dt);
     if ((s->par.n_emitters > 0 || s->par.n_outflows > 0) && (rc = emitter_step(s, dt))) return rc;
+    if (s->par.n_open_boundaries > 0 && (rc = open_boundary_step(s, dt))) return rc;
     s->t += dt;
     s->step++;
     s->dt_prev = dt;

@@ -60,8 +60,11 @@ static int check_params(struct sim *s, const struct sph_params *p)
         return sim_error(s, SPH_EINVAL, "%s: wall_beta_max = %g must be >= 1", fn, p->wall_beta_max);
     if (!(p->max_energy_gain >= 0) || !isfinite(p->max_energy_gain))
         return sim_error(s, SPH_EINVAL, "%s: max_energy_gain = %g must be finite and >= 0", fn, p->max_energy_gain);
-    if (p->max_energy_gain > 0 && (p->n_emitters > 0 || p->n_outflows > 0 || p->n_bodies > 0))
-        return sim_error(s, SPH_EINVAL, "%s: max_energy_gain needs a closed scene (no emitters, outflows or bodies)", fn);
+    if (p->max_energy_gain > 0 && (p->n_emitters > 0 || p->n_outflows > 0 || p->n_bodies > 0 || p->n_open_boundaries > 0))
+        return sim_error(s, SPH_EINVAL, "%s: max_energy_gain needs a closed scene (no emitters, outflows, open "
+                         "boundaries or bodies)", fn);
+    if (p->n_open_boundaries < 0 || p->n_open_boundaries > 2)
+        return sim_error(s, SPH_EINVAL, "%s: n_open_boundaries = %d must lie in 0..2", fn, p->n_open_boundaries);
     if (!(p->max_density_error > 0))
         return sim_error(s, SPH_EINVAL, "%s: max_density_error = %g must be > 0", fn, p->max_density_error);
     if (p->n_emitters < 0 || p->n_emitters > 16 || p->n_outflows < 0 || p->n_outflows > 16)

@@ -70,6 +70,9 @@ SPH_PARAM(int, n_bodies, 1, 0, "-", "rigid bodies moved at a prescribed velocity
 SPH_PARAM(int, n_emitters, 1, 0, "-", "particle emitters, 0..16 (water scenes)")
 SPH_PARAM(int, n_outflows, 1, 0, "-", "outflow boxes removing fluid particles, 0..16")
 
+/* Open boundaries that hold a water level (open_boundary.c): 0 allocates nothing and runs no loop. */
+SPH_PARAM(int, n_open_boundaries, 1, 0, "-", "hydrostatic buffer bands holding a level, 0..2 (one per side)")
+
 /* Water-soil coupling (coupling_seepage.c): seepage drag and pore-water pressure between
  * overlapping water and soil particles.  seepage = 0: no coupling array, no coupling loop.  With
  * seepage, soil particles carry the solid's partial (dry) density rho_sat - n rho_w (soil_rho)

@@ -196,6 +196,26 @@ int sph_outflow_set(struct sim *s, int k, const char *name, double xlo, double y
 int sph_emitter_state(const struct sim *s, int k, struct sph_flow_state *out);
 int sph_outflow_state(const struct sim *s, int k, struct sph_flow_state *out);
 
+/* Open boundaries k = 1..params.n_open_boundaries (open_boundary.c): a hydrostatic buffer band of
+ * `thickness` [m] (a whole number of spacings, >= 2h) behind the vertical interface x = position,
+ * the domain on the side of normal (normal_x = +1 or -1, 0), above the floor y = bottom, holding
+ * the level of sph_open_boundary_level (n points (t [s], z [m]), linear in t, constant beyond);
+ * new particles get the mass mass_per_rho x their density.  Set each after sph_configure and
+ * before sph_prepare. */
+enum sph_open_velocity {
+    SPH_OPEN_ZERO = 0,          /* buffer at rest: holds a level that no water passes */
+    SPH_OPEN_EXTRAPOLATED = 1   /* buffer at the normal velocity of the water in front of it */
+};
+struct sph_open_boundary_state {
+    long inserted, removed;     /* particles the band made and took so far */
+    double mass_in, mass_out;   /* their mass [kg m-1] */
+    double level;               /* level z_s at the current time [m] */
+};
+int sph_open_boundary_set(struct sim *s, int k, const char *name, double position, double normal_x,
+                          double thickness, double bottom, int velocity, double mass_per_rho);
+int sph_open_boundary_level(struct sim *s, int k, int n, const double *t, const double *z);
+int sph_open_boundary_state(const struct sim *s, int k, struct sph_open_boundary_state *out);
+
 /* Cubic spline kernel W(r, h) [m^-dim] and dW/dr, and the Tait equation of state
  * (B = rho0 c0^2 / gamma, no background pressure) and its inverse, for unit tests. */
 double sph_kernel_w(double r, double h, int dim);

@@ -74,6 +74,7 @@ static int field_table(struct sim *s, struct sim_field *f)
     F(afy, sizeof(double), 1, NULL, 0);
     F(kax, sizeof(double), 1, NULL, 0);
     F(kay, sizeof(double), 1, NULL, 0);
+    F(open_flag, sizeof(int), 1, "open_boundary", 1);
 #undef F
     return k;
 }
@@ -97,6 +98,7 @@ static int field_wanted(const struct sim *s, void **ptr)
     if (ptr == (void **)&s->wall_nx || ptr == (void **)&s->wall_ny || ptr == (void **)&s->wall_d)
         return s->with_wall_normals;
     if (ptr == (void **)&s->body) return s->par.n_bodies > 0;
+    if (ptr == (void **)&s->open_flag) return s->par.n_open_boundaries > 0;
     if (ptr == (void **)&s->rho_rates) return s->par.seepage;
     if (ptr == (void **)&s->afx || ptr == (void **)&s->afy || ptr == (void **)&s->kax || ptr == (void **)&s->kay)
         return sim_multirate(s);

@@ -101,7 +101,11 @@ struct sim {
     /* emitters and outflows (allocated only with par.n_emitters / n_outflows > 0; emitter.c) */
     struct emitter *emitters;
     struct outflow *outflows;
-    int next_id;             /* id of the next particle an emitter inserts */
+    int next_id;             /* id of the next particle an emitter or open boundary inserts */
+    /* open boundaries (allocated only with par.n_open_boundaries > 0; open_boundary.c) */
+    struct open_boundary *open;
+    struct open_boundary_work *open_work;
+    int *open_flag;          /* per particle: k of the open boundary whose buffer it is, 0 none */
 
     struct cell_grid grid;
     struct pair_data *pd;    /* pair records in cell order (fluid_wcsph_pack) */

@@ -12,7 +12,7 @@ import numpy as np
 from .. import _core
 from ..constants import SCREEN, WALL
 from ..errors import ConfigError, ScourSphError, SimulationUnstable
-from ..scene.builder import body_specs, build_scene, flow_specs
+from ..scene.builder import body_specs, build_scene, flow_specs, open_specs
 from ..scene.config import config_hash, dump_config, load_config, resolve_config, section
 from .reader import BODY_SERIES, bodies_dataset
 
@@ -22,7 +22,7 @@ F64_FIELDS = ("x", "y", "vx", "vy", "rho", "p", "mass", "ax", "ay", "drho", "wal
               "sxx", "syy", "szz", "sxy", "exx", "eyy", "exy", "gamma_max",  # soil ones only with soil
               "porosity")  # only with soil and water (seepage)
 SOIL_OUTPUT = ["sxx", "syy", "szz", "sxy", "gamma_max"]
-I32_FIELDS = ("type", "id", "body")  # body only with rigid bodies
+I32_FIELDS = ("type", "id", "body", "open_boundary")  # body only with rigid bodies, open_boundary with open boundaries
 SPH_EINVAL, SPH_EUNSTABLE = lib.SPH_EINVAL, lib.SPH_EUNSTABLE
 
 
@@ -95,6 +95,13 @@ class Simulation:
                                             e["vx"], e["vy"], e["rho"], e["mass"], e["start"]), ConfigError)
         for k, o in enumerate(self.outflows, start=1):
             self._check(lib.sph_outflow_set(self._sim, k, o["name"].encode(), *o["lo"], *o["hi"], o["start"]), ConfigError)
+        self.open_boundaries = open_specs(cfg)
+        for k, b in enumerate(self.open_boundaries, start=1):
+            self._check(lib.sph_open_boundary_set(self._sim, k, b["name"].encode(), b["position"], b["nx"],
+                                                  b["thickness"], b["bottom"], b["velocity"], b["mass_per_rho"]),
+                        ConfigError)
+            self._check(lib.sph_open_boundary_level(self._sim, k, len(b["t"]), ffi.new("double[]", b["t"]),
+                                                    ffi.new("double[]", b["z"])), ConfigError)
         n = len(arrays["x"])
         has_walls = bool(np.any((arrays["type"] == WALL) | (arrays["type"] == SCREEN)))  # dummy walls, screens
         self._check(lib.sph_alloc_particles(self._sim, n, 1 if has_walls else 0))
@@ -190,6 +197,17 @@ class Simulation:
         for k, o in enumerate(self.outflows, start=1):
             self._check(lib.sph_outflow_state(self._sim, k, st))
             out[o["name"]] = dict(count=int(st.count))
+        return out
+
+    def open_boundary_state(self) -> dict:
+        """{name: {"inserted", "removed": particles the band made and took so far, "mass_in",
+        "mass_out": their mass [kg m-1], "level": z_s now [m]}} of every open boundary."""
+        out = {}
+        st = ffi.new("struct sph_open_boundary_state *")
+        for k, b in enumerate(self.open_boundaries, start=1):
+            self._check(lib.sph_open_boundary_state(self._sim, k, st))
+            out[b["name"]] = dict(inserted=int(st.inserted), removed=int(st.removed), mass_in=float(st.mass_in),
+                                  mass_out=float(st.mass_out), level=float(st.level))
         return out
 
     def body_state(self, name: str) -> dict:

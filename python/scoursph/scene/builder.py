@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .config import has_water, is_seepage, schema_defaults, section
+from .open_boundaries import open_boundary_specs
 from ..constants import (DENSITY_CONTINUITY, DENSITY_SUMMATION, FLUID, SCREEN, SIDE_FREE_SLIP, SIDE_OPEN,
                         SIDE_PERIODIC, SOIL, WALL, WALL_REPULSIVE)
 from ..errors import ConfigError
@@ -181,6 +182,11 @@ def _mass_scale(cfg) -> float:
     if cfg["density"] == "summation":
         return lattice_kernel_sum(cfg["particles"]["h_factor"])
     return 1.0
+
+
+def open_specs(cfg) -> list[dict]:
+    """The engine's set-up of the scene's open boundaries (scene.open_boundaries)."""
+    return open_boundary_specs(cfg, _mass_scale(cfg))
 
 
 def has_soil(cfg) -> bool:
@@ -451,9 +457,10 @@ def seepage_params(cfg) -> dict:
 
 
 def is_closed(cfg) -> bool:
-    """No energy enters the scene: no emitters, outflows, bodies, moving walls, body force or
+    """No energy enters the scene: no emitters, outflows, open boundaries, bodies, moving walls, body force or
     kinematic driver (its mechanical energy can only fall; the energy-growth stop applies)."""
-    if cfg.get("emitters") or cfg.get("outflows") or cfg.get("bodies") or cfg.get("kinematics"):
+    if (cfg.get("emitters") or cfg.get("outflows") or cfg.get("open_boundaries") or cfg.get("bodies")
+            or cfg.get("kinematics")):
         return False
     forces = [cfg.get("body_force", [0.0, 0.0])]
     forces += [m.get("body_force", [0.0, 0.0]) for m in cfg.get("materials", {}).values() if isinstance(m, dict)]
@@ -505,6 +512,7 @@ def build_scene(cfg) -> tuple[dict, dict]:
         n_bodies=len(cfg.get("bodies", [])),
         n_emitters=len(cfg.get("emitters", [])),
         n_outflows=len(cfg.get("outflows", [])),
+        n_open_boundaries=len(cfg.get("open_boundaries", [])),
         **soil_params(cfg),
         **seepage_params(cfg),
     )

@@ -311,6 +311,46 @@ properties:
         lo: {$ref: "#/$defs/vec2", description: "box lower corner [m]"}
         hi: {$ref: "#/$defs/vec2", description: "box upper corner [m]"}
         start: {type: number, minimum: 0, default: 0.0, description: "time from which the box removes particles [s]"}
+  open_boundaries:
+    description: >
+      open boundaries that hold a water level (open_boundary.c): a hydrostatic buffer band behind
+      the vertical interface x = position, on the side away from `normal`, whose particles take
+      the density of the water's Tait equation of state at the level and the band's velocity.
+      Water that enters the band becomes buffer, buffer that leaves it into the domain becomes
+      water, the band refills below the level and empties above it and beyond its outer edge; the
+      mass in and out is counted.  The band is filled to the level where the blocks leave it
+      empty.  At most one band facing +x and one facing -x, the domain between them
+    type: array
+    maxItems: 2
+    items:
+      type: object
+      additionalProperties: false
+      required: [name, position, normal, bottom, level]
+      properties:
+        name: {type: string, pattern: "^[A-Za-z0-9_][A-Za-z0-9_.-]{0,62}$", description: "open boundary name"}
+        position: {type: number, description: "x of the interface between the band and the domain [m], on a lattice line domain.lo[0] + i dx"}
+        normal:
+          description: "unit normal of the interface into the domain [1]: [1, 0] (band at the left) or [-1, 0]"
+          enum: [[1, 0], [-1, 0], [1.0, 0.0], [-1.0, 0.0]]
+        thickness: {type: number, minimum: 1, maximum: 10, default: 1, description: "band thickness in kernel supports 2h [1], rounded up to whole spacings"}
+        bottom: {type: number, description: "y of the floor under the band [m], on a lattice line domain.lo[1] + j dx"}
+        level:
+          description: "level z_s [m]: a number, or a table {t: [s], z: [m]} linear in t and constant beyond its ends"
+          anyOf:
+            - {type: number}
+            - type: object
+              additionalProperties: false
+              required: [t, z]
+              properties:
+                t: {type: array, minItems: 1, maxItems: 256, items: {type: number, minimum: 0}, description: "times [s], increasing"}
+                z: {type: array, minItems: 1, maxItems: 256, items: {type: number}, description: "levels [m]"}
+        velocity:
+          enum: [zero, extrapolated]
+          default: extrapolated
+          description: >
+            velocity of the buffer: zero (a pressure boundary that holds a level no water passes)
+            or extrapolated (the mean normal velocity of the water within one kernel support in
+            front of the interface, per row of height dx, so water passes both ways) [-]
   walls:
     type: object
     additionalProperties: false

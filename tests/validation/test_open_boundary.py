@@ -1,0 +1,133 @@
+"""Open boundaries that hold a water level (core/open_boundary.c): hydrostatic buffer bands.
+
+Reference: hydrostatics.  Still water 0.2 m deep between a band at each end of a 0.6 m tank
+(config/validation/open_boundary_tank.yaml), each band holding z_s = 0.2 m, must stay at that
+level and carry p = rho0 g (z_s - y) for 10 s (the issue's test (a)):
+* the free surface at three gauges (near each band and in the middle, the engine's colour-
+  function level) within 0.1 dx of z_s at t = 2, 5 and 10 s;
+* the pressure at nine probes (three columns, at a quarter, half and three quarters of the
+  depth; kernel-interpolated) within 2 % of rho0 g (z_s - y).  The probes stay 2h above the
+  floor: the first particle row on a dummy wall carries the wall's own pressure error
+  (test_hydrostatic.py bounds it per particle at 3 %), which is not the band's.
+Both buffer velocities (zero, extrapolated) at dx = 0.02 m (10 particles deep); the zero band
+also at dx = 0.01 m, with the observed order of the pressure error.
+
+The bookkeeping: water 2 dx below the bands' level flows in from both ends; the fluid mass
+equals the start's plus the bands' mass in minus their mass out to round-off, the level rises,
+the run is bitwise the same on 1 and 2 threads and resumed from a checkpoint.
+"""
+import numpy as np
+import pytest
+import yaml
+
+import scoursph
+from scoursph.errors import ConfigError
+
+from .reference import CONFIG, report_order
+
+pytestmark = pytest.mark.slow
+
+TANK = CONFIG / "validation" / "open_boundary_tank.yaml"
+Z_S, G, RHO0 = 0.2, 9.81, 1000.0
+TIMES = (2.0, 5.0, 10.0)
+
+
+def tank(dx, velocity, threads=2):
+    cfg = yaml.safe_load(TANK.read_text())
+    cfg["particles"]["spacing"] = dx
+    for ob, pos in zip(cfg["open_boundaries"], (3 * dx, 0.6 - 3 * dx)):  # 3 columns = 2h at h = 1.2 dx
+        ob.update(position=pos, velocity=velocity)
+    return cfg
+
+
+def still_tank_errors(dx, velocity):
+    """Largest |level - z_s| / dx over the gauges and relative probe pressure error, per time."""
+    sim = scoursph.Simulation(tank(dx, velocity))
+    probes = {q["name"]: q["at"][1] for q in sim.config["probes"]}
+    rows = []
+    for t in TIMES:
+        sim.advance_to(t)
+        level = max(abs(z - Z_S) for z in sim.gauge_levels().values()) / dx
+        p = max(abs(v["p"] / (RHO0 * G * (Z_S - probes[k])) - 1.0) for k, v in sim.probe_values().items())
+        rows.append((t, level, p))
+    return rows, sim
+
+
+@pytest.mark.parametrize("dx, velocity", [(0.02, "zero"), (0.02, "extrapolated"), (0.01, "zero")])
+def test_still_water_keeps_level_and_hydrostatic_pressure(dx, velocity, record_property):
+    rows, sim = still_tank_errors(dx, velocity)
+    for t, level, p in rows:
+        assert level < 0.1, (t, level, rows)
+        assert p < 0.02, (t, p, rows)
+    assert all(v["level"] == Z_S for v in sim.open_boundary_state().values())
+    if velocity == "zero":
+        report_order("open boundary still tank, max probe |p / rho0 g (z_s - y) - 1|", dx, rows[-1][2],
+                     record_property)
+
+
+def filling(threads=2):
+    cfg = tank(0.02, "extrapolated")
+    cfg["blocks"][0]["hi"] = [0.6, Z_S - 2 * 0.02]
+    return scoursph.Simulation(cfg, threads=threads)
+
+
+def fluid_state(sim):
+    return {k: sim.field(k).copy() for k in ("x", "y", "vx", "vy", "rho", "mass", "type", "id", "open_boundary")}
+
+
+def test_mass_in_and_out_balance_while_the_bands_fill_the_tank():
+    sim = filling()
+    fluid = sim.type == 0
+    m0 = sim.field("mass")[fluid].sum()
+    level0 = sim.gauge_levels()["middle"]
+    sim.advance_to(2.0)
+    st = sim.open_boundary_state()
+    m = sim.field("mass")[sim.type == 0].sum()
+    assert m == pytest.approx(m0 + sum(v["mass_in"] - v["mass_out"] for v in st.values()), rel=1e-12)
+    assert all(v["inserted"] > 0 for v in st.values()), st
+    assert sim.gauge_levels()["middle"] > level0 + 0.02, "the bands let water in to their level"
+
+
+def test_filling_is_bitwise_the_same_on_one_and_two_threads_and_after_a_checkpoint(tmp_path):
+    one, two = filling(threads=1), filling(threads=2)
+    for s in (one, two):
+        s.step(400)
+    a, b = fluid_state(one), fluid_state(two)
+    assert all(a[k].tobytes() == b[k].tobytes() for k in a)
+    p = tmp_path / "ob.ckpt"
+    one.write_checkpoint(p)
+    one.step(300)
+    again = filling(threads=2)
+    again.read_checkpoint(p)
+    again.step(300)
+    a, b = fluid_state(one), fluid_state(again)
+    assert all(a[k].tobytes() == b[k].tobytes() for k in a)
+    assert one.open_boundary_state() == again.open_boundary_state()
+
+
+def test_a_scene_without_open_boundaries_has_none():
+    sim = scoursph.Simulation(CONFIG / "validation" / "hydrostatic.yaml", ["particles.spacing=0.04"])
+    assert sim.params["n_open_boundaries"] == 0 and sim.open_boundary_state() == {}
+    with pytest.raises(KeyError):
+        sim.field("open_boundary")
+
+
+@pytest.mark.parametrize("change, key", [
+    (lambda c: c["open_boundaries"][0].update(position=0.065), r"open_boundaries\[0\]\.position"),
+    (lambda c: c["open_boundaries"][0].update(bottom=0.005), r"open_boundaries\[0\]\.bottom"),
+    (lambda c: c["open_boundaries"][0].update(position=0.02), r"open_boundaries\[0\]: the band"),
+    (lambda c: c["open_boundaries"][1].update(normal=[1, 0]), r"open_boundaries\[1\]\.normal"),
+    (lambda c: c["open_boundaries"][1].update(position=0.04), r"open_boundaries\[0\]\.position|open_boundaries\[1\]\.position"),
+    (lambda c: c["open_boundaries"][0].update(level={"t": [0.0, 1.0, 0.5], "z": [0.2, 0.2, 0.2]}),
+     r"open_boundaries\[0\]\.level\.t"),
+    (lambda c: c["open_boundaries"][0].update(level={"t": [0.0, 1.0], "z": [0.2]}), r"open_boundaries\[0\]\.level"),
+    (lambda c: c["open_boundaries"][0].update(level=0.35), r"open_boundaries\[0\]\.level"),
+    (lambda c: c["open_boundaries"][0].update(velocity="inflow"), r"open_boundaries\[0\]\.velocity"),
+    (lambda c: c["open_boundaries"][0].update(thickness=0.5), r"open_boundaries\[0\]\.thickness"),
+], ids=["off_lattice", "bottom_off_lattice", "outside", "same_normal", "crossed", "level_t_order",
+        "level_pairs", "level_above_domain", "velocity_mode", "thin"])
+def test_bad_open_boundary_is_a_config_error_naming_the_key(change, key):
+    cfg = tank(0.02, "zero")
+    change(cfg)
+    with pytest.raises(ConfigError, match=key):
+        scoursph.Simulation(cfg)
