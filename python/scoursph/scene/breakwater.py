@@ -350,6 +350,7 @@ def scour_water(spec: Mapping, bw: Breakwater, lv: Levels, box: Box) -> tuple[li
     seepage_time (overflow_flux = 0: no jet)."""
     H, dx, x_end, top = bw.mound_height, box.dx, box.x_end, box.top
     sea, land = lv.sea, lv.land
+    _check_weir_fits(spec, bw, dx)
     blocks = [dict(name="sea", material="water", shape="polygon", hydrostatic=True,
                    vertices=[[0.0, 0.0], [bw.x_toe, 0.0], [bw.crest_lo, H], [bw.x_caisson_sea, H],
                              [bw.x_caisson_sea, sea], [0.0, sea]])]
@@ -391,6 +392,18 @@ def scour_water(spec: Mapping, bw: Breakwater, lv: Levels, box: Box) -> tuple[li
         outflows.append(dict(name="land_weir_overflow", lo=[x_end - 6 * dx, lv.land_nominal - y_c], hi=[x_end, top],
                              start=float(spec["seepage_time"])))
     return blocks, emitters, outflows
+
+
+def _check_weir_fits(spec: Mapping, bw: Breakwater, dx: float) -> None:
+    """The seaside weir box spans the reservoir floor from 6 dx past the feed at the left wall
+    to 2 dx before the mound's toe (so the feed and the slope stay clear of it): the spacing
+    must leave it a length, x_toe > 8 dx, else the scene would have an empty outflow box."""
+    if bw.x_toe - 2 * dx > 6 * dx:
+        return
+    key = "spacing" if "x_toe" not in spec["breakwater"] else "breakwater.x_toe"
+    raise ConfigError(f"scour.{key}: spacing {dx:g} m is too coarse for the seaside weir: its outflow box runs "
+                      f"from 6 dx to 2 dx before the mound's toe (x_toe = {bw.x_toe:g} m here), so the scene "
+                      f"needs x_toe > 8 dx: a spacing below about sea_length / 8 = {spec['sea_length'] / 8:.3g} m")
 
 
 def scour_instruments(bw: Breakwater, lv: Levels, box: Box) -> tuple[list, list]:
@@ -451,7 +464,10 @@ def scour_scene(case: Mapping) -> dict:
         time=dict(end=float(spec["seepage_time"]) + float(spec["overflow_time"]),
                   soil_substeps=int(spec["soil_substeps"])),
         output=dict(interval=0.05),
+        **({"limits": dict(spec["limits"])} if spec.get("limits") else {}),
     )
 
 
-register_scene_builder("scour", scour_scene)
+# the scene keys taken from the case: their errors name the case's keys
+register_scene_builder("scour", scour_scene, {"particles.spacing": "spacing", "particles.h_factor": "h_factor",
+                                              "limits.max_particles": "limits.max_particles"})

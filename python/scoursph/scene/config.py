@@ -90,9 +90,12 @@ def validate(schema: Mapping, instance: Any, prefix: Iterable = ()) -> None:
 
 
 def check_finite(node: Any, prefix: Iterable = ()) -> None:
-    """Raise ConfigError naming the first number in ``node`` that is NaN or infinite."""
+    """Raise ConfigError naming the first number in ``node`` that is NaN or infinite, or an
+    integer too large for a float (the engine computes in doubles)."""
     if isinstance(node, float) and not math.isfinite(node):
         raise ConfigError(f"{dotted_key(prefix)}: must be a finite number, got {node!r}")
+    if isinstance(node, int) and not isinstance(node, bool) and abs(node) > 2 ** 1023:
+        raise ConfigError(f"{dotted_key(prefix)}: {node:.3e} is too large for a number the engine can hold")
     items = node.items() if isinstance(node, Mapping) else enumerate(node) if isinstance(node, list) else ()
     for k, v in items:
         check_finite(v, [*prefix, k])
@@ -196,7 +199,7 @@ def _check_semantics(cfg: dict) -> None:
                               f"walls.{s0} and walls.{s1} periodic")
         if p0:
             n = (hi[a] - lo[a]) / dx
-            if abs(n - round(n)) > 1e-6:
+            if not math.isfinite(n) or abs(n - round(n)) > 1e-6:
                 raise ConfigError(f"particles.spacing: the periodic length {hi[a] - lo[a]} m is not a "
                                   f"whole number of spacings {dx} m")
     for i, b in enumerate(cfg["blocks"]):
@@ -214,8 +217,10 @@ def _check_semantics(cfg: dict) -> None:
                 raise ConfigError(f"blocks[{i}].vertices: a polygon needs vertices ({where})")
             if "lo" in b or "hi" in b:
                 raise ConfigError(f"blocks[{i}]: a polygon takes vertices, not lo/hi")
+    check_size(cfg)
     _check_soil(cfg)
     _check_bodies(cfg)
+    _check_wall_blocks(cfg)
     for i, o in enumerate(cfg.get("outflows", [])):
         if not all(o["hi"][a] > o["lo"][a] for a in range(2)):
             raise ConfigError(f"outflows[{i}].hi: must exceed lo on both axes ({o['name']})")
@@ -245,6 +250,67 @@ def _check_semantics(cfg: dict) -> None:
     out = cfg.get("output", {})
     if "interval" in out and out["interval"] > t["end"]:
         raise ConfigError(f"output.interval: {out['interval']} s exceeds time.end = {t['end']} s")
+
+
+BYTES_PER_PARTICLE = 400  # peak memory of a run per particle [B] (measured: dam break, 64 k to 243 k particles)
+
+
+def _polygon_area(vertices) -> float:
+    """Signed area of a polygon [m2] (shoelace formula)."""
+    return 0.5 * sum(x0 * y1 - x1 * y0 for (x0, y0), (x1, y1) in zip(vertices, vertices[1:] + vertices[:1]))
+
+
+def _block_area(b: Mapping) -> float:
+    if b["shape"] == "rectangle":
+        return (b["hi"][0] - b["lo"][0]) * (b["hi"][1] - b["lo"][1])
+    return abs(_polygon_area(b["vertices"]))
+
+
+def estimate_particles(cfg: Mapping) -> float:
+    """The particle count of a resolved config, estimated from its geometry before any particle
+    is made: every block and body's area / dx^2 (twice for saturated blocks: soil and pore
+    water), and the layers of the particle walls along the domain sides.  Particles that
+    emitters add while running are not counted.  A float (inf for a spacing too fine to count)."""
+    dx = float(cfg["particles"]["spacing"])
+    lo, hi = cfg["domain"]["lo"], cfg["domain"]["hi"]
+    area = sum(_block_area(b) * (2 if b.get("saturated") else 1) for b in cfg["blocks"])
+    area += sum((b["hi"][0] - b["lo"][0]) * (b["hi"][1] - b["lo"][1]) for b in cfg.get("bodies", []))
+    layers = math.ceil(2.0 * cfg["particles"]["h_factor"] - 1e-9)
+    walls = 0.0
+    for side, length in (("left", hi[1] - lo[1]), ("right", hi[1] - lo[1]),
+                         ("bottom", hi[0] - lo[0]), ("top", hi[0] - lo[0])):
+        kind = cfg["walls"][side]["type"]
+        walls += (layers * (length + 2 * layers * dx) * dx if kind == "no_slip"
+                  else 2 * length * dx if kind == "repulsive" else 0.0)
+    if dx * dx == 0.0:   # a spacing so fine its square underflows
+        return math.inf
+    return (area + walls) / dx / dx
+
+
+def human(x: float, unit: str = "") -> str:
+    """A count or size, about two significant digits, with a decimal prefix: 36 M, 9.1 GB,
+    360 MB; beyond the peta range an exponent (3.6e17)."""
+    if not math.isfinite(x) or x >= 1e15:
+        return f"{x:.2g} {unit}".replace("e+", "e").rstrip()
+    for prefix, scale in (("T", 1e12), ("G", 1e9), ("M", 1e6), ("k", 1e3), ("", 1.0)):
+        if x >= scale or scale == 1.0:
+            v = x / scale
+            return f"{v:.0f} {prefix}{unit}".rstrip() if v >= 10 else f"{v:.2g} {prefix}{unit}".rstrip()
+
+
+def check_size(cfg: Mapping) -> None:
+    """Refuse a config whose estimated particle count (estimate_particles) exceeds
+    limits.max_particles, naming particles.spacing with the count and the memory it would take,
+    so a too fine spacing fails at once instead of after minutes of allocation."""
+    n = estimate_particles(cfg)
+    limit = section(cfg, "limits")["max_particles"]
+    if n <= limit:
+        return
+    dx = cfg["particles"]["spacing"]
+    count = (f"~{human(n)} particles, ~{human(n * BYTES_PER_PARTICLE, 'B')}" if math.isfinite(n)
+             else "more particles than can be counted")
+    raise ConfigError(f"particles.spacing: {dx:.3g} m gives {count}; limit {human(limit)} "
+                      f"(set limits.max_particles to raise it)")
 
 
 def has_water(cfg: Mapping) -> bool:
@@ -318,6 +384,81 @@ def _check_soil(cfg: dict) -> None:
         raise ConfigError(f"output.fields: {', '.join(bad)} exist only in scenes with soil")
 
 
+def _vertices(b: Mapping) -> list:
+    """A block's outline: its polygon's vertices, or a rectangle's four corners."""
+    if b["shape"] == "rectangle":
+        (x0, y0), (x1, y1) = b["lo"], b["hi"]
+        return [[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
+    return [list(v) for v in b["vertices"]]
+
+
+def least_width(vertices) -> float:
+    """The least width of a polygon's convex hull [m] (over its edges, the farthest vertex
+    from the edge's line): a rectangle's shorter side; a non-convex polygon gets its hull's."""
+    pts = sorted(map(tuple, vertices))
+    cross = lambda o, a, b: (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0])  # noqa: E731
+    hull = []
+    for part in (pts, pts[::-1]):   # Andrew's monotone chain, lower then upper half
+        start = len(hull)
+        for p in part:
+            while len(hull) >= start + 2 and cross(hull[-2], hull[-1], p) <= 0:
+                hull.pop()
+            hull.append(p)
+        hull.pop()
+    width = math.inf
+    for a, b in zip(hull, hull[1:] + hull[:1]):
+        length = math.hypot(b[0] - a[0], b[1] - a[1])
+        if length > 0:
+            width = min(width, max(abs(cross(a, b, p)) / length for p in hull))
+    return width if math.isfinite(width) else 0.0
+
+
+def _segment_distance(p, q, r, s) -> float:
+    """Distance between the segments pq and rs (0 where they cross)."""
+    def point(a, b, c):   # distance from c to the segment ab
+        ex, ey = b[0] - a[0], b[1] - a[1]
+        ll = ex * ex + ey * ey
+        t = 0.0 if ll == 0 else min(1.0, max(0.0, ((c[0] - a[0]) * ex + (c[1] - a[1]) * ey) / ll))
+        return math.hypot(c[0] - a[0] - t * ex, c[1] - a[1] - t * ey)
+
+    def side(a, b, c):
+        return (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])
+    if side(p, q, r) * side(p, q, s) < 0 and side(r, s, p) * side(r, s, q) < 0:
+        return 0.0
+    return min(point(p, q, r), point(p, q, s), point(r, s, p), point(r, s, q))
+
+
+def _outline_distance(a: list, b: list) -> float:
+    """Least distance between the outlines of two polygons [m]."""
+    return min(_segment_distance(p, q, r, s) for p, q in zip(a, a[1:] + a[:1]) for r, s in zip(b, b[1:] + b[:1]))
+
+
+def _check_wall_blocks(cfg: dict) -> None:
+    """A wall block in a scene with free water (water blocks or emitters) must keep the water
+    on its two sides apart: water particles sit dx/2 from its faces, so a wall thinner than
+    2h - dx lets water see water through it within the kernel support 2h, and water leaks
+    into it.  The thickness is the block's least width (least_width).  A wall against soil (a
+    sheet pile in a mound) is the soil's boundary and is not checked: its pore water is the
+    seepage coupling's."""
+    if not (any(b["material"] == "water" for b in cfg["blocks"]) or cfg.get("emitters")):
+        return
+    dx = cfg["particles"]["spacing"]
+    support = 2.0 * cfg["particles"]["h_factor"] * dx
+    need = support - dx
+    soil = [_vertices(b) for b in cfg["blocks"] if b["material"] == "soil"]
+    for i, b in enumerate(cfg["blocks"]):
+        if b["material"] != "wall":
+            continue
+        width = least_width(_vertices(b))
+        if width >= need * (1 - 1e-9) or any(_outline_distance(_vertices(b), s) < dx for s in soil):
+            continue
+        key = "hi" if b["shape"] == "rectangle" else "vertices"
+        layers = math.ceil(need / dx - 1e-9)
+        raise ConfigError(f"blocks[{i}].{key}: the wall block {b['name']} is {width:.4g} m thick; water on its "
+                          f"sides would see through it (kernel support 2h = {support:.4g} m): it needs at "
+                          f"least 2h - dx = {need:.4g} m ({layers} particle layers at spacing {dx:g} m)")
+
+
 def _check_bodies(cfg: dict) -> None:
     """Rigid bodies: on soil only, thick enough to hide the soil behind them, on the lattice
     (so their particles fill exactly the width used for the mean pressure); overlaps with
@@ -362,12 +503,17 @@ def _check_bodies(cfg: dict) -> None:
 # scour case: scene/breakwater.py registers it), then validated like any scene.  The builders
 # register themselves, so this module knows none of them.
 SCENE_BUILDERS: dict[str, Callable[[dict], dict]] = {}
+SCENE_KEYS: dict[str, dict[str, str]] = {}   # builder key -> {scene key: key of its section}
 
 
-def register_scene_builder(key: str, build: Callable[[dict], dict]) -> None:
+def register_scene_builder(key: str, build: Callable[[dict], dict], scene_keys: Mapping[str, str] = ()) -> None:
     """Build the scene of a config {key: section} with ``build(section)`` (a dict); ``build``
-    raises ConfigError naming the key (``key.sub: ...``) when the section is bad."""
+    raises ConfigError naming the key (``key.sub: ...``) when the section is bad.
+    ``scene_keys`` maps the scene keys copied from the section to their keys in it
+    (``particles.spacing`` -> ``spacing``), so an error the scene's checks find names the
+    user's key (``key.spacing``)."""
     SCENE_BUILDERS[key] = build
+    SCENE_KEYS[key] = dict(scene_keys)
 
 
 def _expand(cfg: Mapping) -> Mapping:
@@ -391,11 +537,24 @@ def _expand(cfg: Mapping) -> Mapping:
 
 
 def resolve_config(cfg: Mapping, overrides: Iterable[str] = ()) -> dict:
-    """Validate a config mapping (after overrides) and return it with all defaults filled."""
+    """Validate a config mapping (after overrides) and return it with all defaults filled.
+    Every number must be finite (NaN passes no range check, so it is refused first)."""
     if not isinstance(cfg, Mapping):
         raise ConfigError(f"<root>: a scene config must be a mapping, got {type(cfg).__name__}")
     cfg = apply_overrides(dict(cfg), overrides)
+    builder = next((k for k in SCENE_BUILDERS if k in cfg), None)
     cfg = _expand(cfg)  # e.g. a breakwater scour case {scour: ...} (config/scour/*.yaml) to its scene
+    try:
+        return _resolve_scene(cfg)
+    except ConfigError as e:
+        if builder is None:
+            raise
+        raise ConfigError(_builder_message(builder, str(e))) from None
+
+
+def _resolve_scene(cfg: Mapping) -> dict:
+    """A scene config validated (finite numbers, schema, semantics) with its defaults filled."""
+    check_finite({k: v for k, v in cfg.items() if k != "metadata"})
     schema = scene_schema()
     validate(schema, cfg)
     cfg = fill_defaults(schema, copy.deepcopy(cfg))
@@ -403,13 +562,30 @@ def resolve_config(cfg: Mapping, overrides: Iterable[str] = ()) -> dict:
     return cfg
 
 
+def _builder_message(builder: str, msg: str) -> str:
+    """An error in the scene a builder made, in the keys of the user's config: a scene key the
+    builder takes from its section (SCENE_KEYS) becomes that ``builder.key``; any other names
+    a generated part, so the message says that the scene built from ``builder`` refused it."""
+    keys = SCENE_KEYS.get(builder, {})
+    for scene_key in sorted(keys, key=len, reverse=True):
+        if msg.startswith(scene_key + ":"):
+            rest = msg[len(scene_key):]
+            for k, own in keys.items():
+                rest = rest.replace(k, f"{builder}.{own}")
+            return f"{builder}.{keys[scene_key]}{rest}"
+    return f"{builder}: the scene built from it is refused: {msg}"
+
+
 def load_config(path: str | Path, overrides: Iterable[str] = ()) -> dict:
     """Read a YAML scene config, apply overrides, validate it and fill defaults."""
     path = Path(path)
     try:
-        text = path.read_text()
+        text = path.read_text(encoding="utf-8")
     except OSError as e:
         raise ConfigError(f"<file>: cannot read config {path}: {e.strerror}") from None
+    except UnicodeDecodeError as e:
+        raise ConfigError(f"<file>: {path} is not UTF-8 text (byte 0x{e.object[e.start]:02x} at offset "
+                          f"{e.start})") from None
     try:
         cfg = yaml_load(text)
     except yaml.YAMLError as e:

@@ -28,9 +28,9 @@ $defs:
         $ref: "#/$defs/vec2"
 properties:
   name:
-    description: run name, used for output file names
+    description: run name, used for output file names (not "." or "..", which name directories)
     type: string
-    pattern: "^[A-Za-z0-9_.-]+$"
+    pattern: "^(?!\\.\\.?$)[A-Za-z0-9_.-]+$"
   metadata:
     description: >-
       free-form information about the scene (e.g. the breakwater geometry a scour case was built
@@ -403,3 +403,15 @@ properties:
           closed scenes (no emitters, outflows, bodies, moving walls, body force or kinematics, whose
           mechanical energy can only fall): stop when E_k + E_p grows above its start by this fraction
           of the start's E_k + E_p above the domain floor (0: off; not applied to open scenes) [1]
+  limits:
+    description: >-
+      bounds on the size of a run, checked from the config before any particle is made (the
+      particle count estimated from the blocks, bodies and walls at the spacing)
+    type: object
+    additionalProperties: false
+    properties:
+      max_particles:
+        type: integer
+        minimum: 1
+        default: 4000000
+        description: largest estimated particle count accepted [1]

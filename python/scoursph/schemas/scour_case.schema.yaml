@@ -13,10 +13,19 @@ additionalProperties: false
 required: []
 properties:
   name:
-    description: case name, the scene's name (output file names)
+    description: case name, the scene's name (output file names; not "." or "..")
     type: string
-    pattern: "^[A-Za-z0-9_.-]+$"
+    pattern: "^(?!\\.\\.?$)[A-Za-z0-9_.-]+$"
     default: scour
+  limits:
+    description: >-
+      the scene's limits (scene.schema.yaml: max_particles, the largest estimated particle
+      count accepted; absent: the scene's default)
+    type: object
+    additionalProperties: false
+    default: {}
+    properties:
+      max_particles: {type: integer, minimum: 1, unit: "1", description: "largest estimated particle count accepted"}
   spacing:
     description: particle spacing dx; the levels and the weirs sit on its lattice lines
     type: number
