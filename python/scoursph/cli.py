@@ -96,12 +96,23 @@ def cmd_run(args) -> int:
     return rc
 
 
+def _check_run_paths(args) -> None:
+    """--out (or results/, where the default results/<name> goes) and --summary's directory,
+    checked before the scene is built (engine/paths.py)."""
+    from .engine.paths import check_output_dir
+
+    check_output_dir(args.out if args.out else "results", "--out")
+    if args.summary:
+        check_output_dir(Path(args.summary).parent, "--summary")
+
+
 def _run(args):
     """Run one scene; returns (exit code, simulation or None, status, message)."""
     from .engine.simulation import Simulation
 
     args.t0 = time.perf_counter()
     try:
+        _check_run_paths(args)
         sim = Simulation(args.config, overrides=args.set or (), threads=args.threads)
     except ConfigError as e:
         print(f"config error: {e}", file=sys.stderr)
@@ -235,8 +246,18 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv=None) -> int:
-    args = build_parser().parse_args(argv)
-    return args.func(args)
+    """Run the command of ``argv`` (default sys.argv); returns its exit code.  A config error
+    that reaches here (a bad flag of any command) is printed as one and exits 2, as do
+    argparse's usage errors."""
+    try:
+        args = build_parser().parse_args(argv)
+    except SystemExit as e:
+        return e.code if isinstance(e.code, int) else 2
+    try:
+        return args.func(args)
+    except ConfigError as e:
+        print(f"config error: {e}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """`Simulation`: a scene config turned into particles and stepped by the C core."""
 from __future__ import annotations
 
+import errno
 import json
 import os
 import time as _time
@@ -12,7 +13,7 @@ import numpy as np
 from .. import _core
 from ..constants import SCREEN, WALL
 from ..errors import ConfigError, ScourSphError, SimulationUnstable
-from ..scene.builder import body_specs, build_scene, flow_specs
+from ..scene.builder import body_specs, build_scene, engine_key, flow_specs
 from ..scene.config import config_hash, dump_config, load_config, resolve_config, section
 from .reader import BODY_SERIES, bodies_dataset
 
@@ -23,11 +24,36 @@ F64_FIELDS = ("x", "y", "vx", "vy", "rho", "p", "mass", "ax", "ay", "drho", "wal
               "porosity")  # only with soil and water (seepage)
 SOIL_OUTPUT = ["sxx", "syy", "szz", "sxy", "gamma_max"]
 I32_FIELDS = ("type", "id", "body")  # body only with rigid bodies
-SPH_EINVAL, SPH_EUNSTABLE = lib.SPH_EINVAL, lib.SPH_EUNSTABLE
+SPH_EINVAL, SPH_EUNSTABLE, SPH_EIO = lib.SPH_EINVAL, lib.SPH_EUNSTABLE, lib.SPH_EIO
+# the errno values an engine I/O error passes on: the OS's reason a write failed (a stale
+# errno of another kind, left by an earlier call that succeeded, would mislead)
+OS_WRITE_ERRORS = {errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EROFS, errno.EIO, errno.EACCES}
+
+
+THREADS_PER_CORE = 4  # more threads than this per core only slow a run down (and enough crash OpenMP)
+
+
+def check_threads(n: int | None, key: str = "--threads") -> None:
+    """Refuse a thread count below 0 or above THREADS_PER_CORE x the cores of this machine
+    (ConfigError naming ``key``); None or 0 (keep the count) is checked in OMP_NUM_THREADS."""
+    bound = THREADS_PER_CORE * (os.cpu_count() or 1)
+    if not n:
+        first = os.environ.get("OMP_NUM_THREADS", "").split(",")[0].strip()
+        n, key = (int(first), "OMP_NUM_THREADS") if first.isdigit() else (None, key)
+    if n is None:
+        return
+    if n < 0:
+        raise ConfigError(f"{key}: {n} threads; give a count >= 1")
+    if n > bound:
+        raise ConfigError(f"{key}: {n} threads is more than {THREADS_PER_CORE} x the {os.cpu_count()} cores of this "
+                          f"machine; give at most {bound}")
 
 
 def set_threads(n: int | None) -> int:
-    """Set the engine's OpenMP thread count (None keeps it); returns the count in use."""
+    """Set the engine's OpenMP thread count (None keeps it; checked by check_threads); returns
+    the count in use."""
+    if n:
+        check_threads(n)
     return int(lib.sph_set_threads(int(n) if n else 0))
 
 
@@ -58,6 +84,7 @@ class Simulation:
 
     def __init__(self, config: str | os.PathLike | Mapping, overrides: Iterable[str] = (),
                  threads: int | None = None):
+        check_threads(threads)
         if isinstance(config, (str, os.PathLike)):
             cfg = load_config(config, overrides)
         else:
@@ -104,9 +131,6 @@ class Simulation:
             self.field(k)[:] = v
         try:
             self._check(lib.sph_prepare(self._sim), ConfigError)
-        except ConfigError as e:
-            key = "time.dt: " if "dt_fixed" in str(e) else ""
-            raise ConfigError(f"{key}{e}") from None
         except SimulationUnstable as e:
             raise ConfigError(f"<initial state>: {e} (check materials.water.sound_speed and "
                               f"stop.max_density_error)") from None
@@ -129,11 +153,20 @@ class Simulation:
 
     # -- engine access -------------------------------------------------------------------
     def _check(self, rc: int, invalid=ScourSphError):
+        """Raise the error of an engine call's return code: SimulationUnstable, ``invalid`` for
+        a refused argument (as ConfigError, named by its config key: ENGINE_KEYS), else
+        ScourSphError; an I/O error carries the OS error (errno) that caused it."""
         if rc == 0:
             return
+        err = ffi.errno
         msg = ffi.string(lib.sph_errmsg(self._sim)).decode()
         if rc == SPH_EUNSTABLE:
             raise SimulationUnstable(msg)
+        if rc == SPH_EINVAL and invalid is ConfigError:
+            key = engine_key(msg)
+            raise ConfigError(f"{key}: {msg}" if key else msg)
+        if rc == SPH_EIO and err in OS_WRITE_ERRORS:
+            msg = f"{msg}: {os.strerror(err)}"
         raise (invalid if rc == SPH_EINVAL else ScourSphError)(msg)
 
     def field(self, name: str) -> np.ndarray:

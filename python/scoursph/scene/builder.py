@@ -24,6 +24,7 @@ block's geostatic stress is the effective stress s'_yy = -(rho_sat - rho_w) g (H
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -460,6 +461,49 @@ def is_closed(cfg) -> bool:
     if any(abs(v) > 0 for f in forces for v in f):
         return False
     return not any(abs(v) > 0 for w in cfg["walls"].values() for v in w.get("velocity", [0.0, 0.0]))
+
+
+# The config key each engine parameter (struct sph_params, build_scene) is made from, so an
+# engine error naming a parameter names the user's key.  Also the engine's own words for some
+# (``soil E``, ``artificial viscosity``, ``domain axis``).
+ENGINE_KEYS = {
+    "dx": "particles.spacing", "h": "particles.h_factor", "reorder_every": "particles.reorder_every",
+    "rho0": "materials.water.density", "c0": "materials.water.sound_speed", "gamma": "materials.water.gamma",
+    "p_background": "materials.water.background_pressure", "nu": "materials.water.viscosity",
+    "av_alpha": "materials.water.artificial_viscosity.alpha", "av_beta": "materials.water.artificial_viscosity.beta",
+    "artificial": "materials.water.artificial_viscosity", "xsph_eps": "materials.water.xsph",
+    "water_body_force": "materials.water.body_force", "gravity": "gravity", "density_mode": "density",
+    "cfl": "time.cfl", "dt_fixed": "time.dt", "soil_substeps": "time.soil_substeps",
+    "domain_lo": "domain.lo", "domain_hi": "domain.hi", "domain": "domain", "side_lo": "walls", "side_hi": "walls",
+    "axis": "walls", "repulsive_d": "repulsive.strength", "repulsive_r0": "repulsive.r0",
+    "repulsive_n1": "repulsive.exponents", "repulsive_n2": "repulsive.exponents",
+    "wall_beta_max": "no_slip_walls.beta_max", "max_density_error": "stop.max_density_error",
+    "max_energy_gain": "stop.max_energy_gain", "n_bodies": "bodies", "n_emitters": "emitters",
+    "n_outflows": "outflows",
+    "soil_E": "materials.soil.young_modulus", "soil_nu": "materials.soil.poisson_ratio",
+    "soil_phi": "materials.soil.friction_angle", "soil_c": "materials.soil.cohesion",
+    "soil_psi": "materials.soil.dilatancy_angle", "soil_rho": "materials.soil.density",
+    "soil_artificial": "materials.soil.artificial_viscosity",
+    "soil_av_alpha": "materials.soil.artificial_viscosity.alpha",
+    "soil_av_beta": "materials.soil.artificial_viscosity.beta",
+    "soil_av_length": "materials.soil.artificial_viscosity.length",
+    "soil_as_eps": "materials.soil.artificial_stress.epsilon", "soil_as_n": "materials.soil.artificial_stress.n",
+    "soil_drive": "kinematics", "soil_shear_rate": "kinematics.simple_shear_rate",
+    "seepage_porosity": "materials.soil.porosity", "seepage_k": "materials.soil.permeability.value",
+    "seepage_k_startup_factor": "materials.soil.permeability.startup.factor",
+    "seepage_k_startup_end": "materials.soil.permeability.startup.end",
+}
+_ENGINE_WORD = re.compile(r"^sph_\w+: (soil )?(\w+)")
+
+
+def engine_key(message: str) -> str | None:
+    """The config key behind an engine error such as ``sph_configure: nu = -nan must be
+    finite`` (materials.water.viscosity), from ENGINE_KEYS; None if it names no parameter."""
+    m = _ENGINE_WORD.match(message)
+    if not m:
+        return None
+    word = ("soil_" if m.group(1) else "") + m.group(2)
+    return ENGINE_KEYS.get(word)
 
 
 def build_scene(cfg) -> tuple[dict, dict]:
