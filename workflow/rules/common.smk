@@ -10,13 +10,15 @@ from snakemake.utils import validate
 import scoursph
 from scoursph import reference
 from scoursph.errors import ConfigError
-from scoursph.study.design import Study, config_errors
+from scoursph.study.design import Study, config_errors, numbers_from_strings
 
 # the study schema is package data (config/schemas/config.schema.yaml links to it)
 SCHEMA = str(Path(scoursph.__file__).parent / "schemas" / "study.schema.yaml")
 # the interpreter running Snakemake (with scoursph installed) runs the shell commands too
 PYTHON = sys.executable
 
+# Snakemake's YAML loader (YAML 1.1) reads 1e-3 as a string: numbers where the schema wants them
+numbers_from_strings(config, SCHEMA)
 try:
     validate(config, SCHEMA)
 except WorkflowError:

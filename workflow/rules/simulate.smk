@@ -21,7 +21,8 @@ rule scene:
 # --resume continues from results/cases/{case}/{case}.ckpt when a killed run left one, so
 # `snakemake --rerun-incomplete` loses no finished steps.  Exit code 3 = the run went
 # unstable: its HDF5 holds the last state and the reason, and the case is reported as
-# failed downstream instead of stopping the workflow.
+# failed downstream instead of stopping the workflow.  Paths are quoted (:q), so a checkout
+# path with a space works.
 rule simulate:
     input:
         config="results/cases/{case}/config.yaml",
@@ -42,8 +43,8 @@ rule simulate:
         out=case_dir,
         checkpoint_every=config["simulate"]["checkpoint_every"],
     shell:
-        "{params.python} -m scoursph run {input.config} --out {params.out} --threads {threads} --resume"
-        " --checkpoint-every {params.checkpoint_every} --summary {output.summary} > {log} 2>&1"
+        "{params.python:q} -m scoursph run {input.config:q} --out {params.out:q} --threads {threads} --resume"
+        " --checkpoint-every {params.checkpoint_every} --summary {output.summary:q} > {log:q} 2>&1"
         " || [ $? -eq 3 ]"
 
 

@@ -78,7 +78,7 @@ properties:
     additionalProperties: false
     required: [name, scene, design]
     properties:
-      name: {type: string, pattern: "^[A-Za-z0-9_.-]+$", description: "study name (report title, study.nc attribute)"}
+      name: {type: string, pattern: "^(?!\\.\\.?$)[A-Za-z0-9_.-]+$", description: "study name (report title, study.nc attribute)"}
       scene:
         type: string
         description: base scene config (YAML, python/scoursph/schemas/scene.schema.yaml), relative to the project root
@@ -139,7 +139,7 @@ properties:
       cases:
         type: object
         description: named cases (design cases), name -> axis values
-        propertyNames: {pattern: "^[A-Za-z0-9_.+-]+$"}
+        propertyNames: {type: string, pattern: "^(?!\\.\\.?$)[A-Za-z0-9_.+-]+$", description: "a case name: letters, digits and _ . + - (its directory results/cases/<name>), not . or .."}
         additionalProperties: {$ref: "#/$defs/axis_values"}
   simulate:
     type: object

@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
@@ -222,6 +223,47 @@ def study_schema_text() -> str:
     """The JSON Schema of a study config (``schemas/study.schema.yaml``, package data)."""
     from importlib import resources
     return resources.files("scoursph").joinpath("schemas/study.schema.yaml").read_text()
+
+
+_NUMBER = re.compile(r"^[-+]?(?:[0-9][0-9_]*)(?:\.[0-9_]*)?[eE][-+]?[0-9]+$")
+
+
+def _number(text: Any) -> Any:
+    """``text`` as a float when it is a number in exponent form (1e-3, 2.5E4), which YAML 1.1
+    loaders (Snakemake's) leave a string; anything else unchanged."""
+    return float(text) if isinstance(text, str) and _NUMBER.match(text) else text
+
+
+def _with_context(errors):
+    """Schema errors and, recursively, those of their oneOf/anyOf branches."""
+    for e in errors:
+        yield e
+        yield from _with_context(e.context)
+
+
+def numbers_from_strings(config: dict, schema_path: str | Path | None = None) -> dict:
+    """Turn, in place, the strings of ``config`` that are numbers in exponent form into floats
+    where the study schema wants a number (a type error of a string that _number converts), and
+    in study.set (scene keys, no schema here); returns config.  A YAML 1.1 loader reads
+    ``permeability: [1e-3]`` as ["1e-3"]: this reads it as YAML 1.2 does."""
+    import jsonschema
+    import yaml
+
+    schema = yaml.safe_load(Path(schema_path).read_text() if schema_path else study_schema_text())
+    for e in list(_with_context(jsonschema.Draft202012Validator(schema).iter_errors(config))):
+        wanted = e.validator_value if isinstance(e.validator_value, list) else [e.validator_value]
+        if e.validator == "type" and e.absolute_path and {"number", "integer"} & set(wanted) \
+                and _number(e.instance) is not e.instance:
+            *path, last = e.absolute_path
+            node = config
+            for p in path:
+                node = node[p]
+            node[last] = _number(e.instance)
+    settings = (config.get("study") or {}).get("set") if isinstance(config.get("study"), dict) else None
+    if isinstance(settings, dict):
+        for k, v in settings.items():
+            settings[k] = [_number(x) for x in v] if isinstance(v, list) else _number(v)
+    return config
 
 
 def config_errors(config: Mapping, schema_path: str | Path | None = None) -> str:
