@@ -103,7 +103,11 @@ def _check_run_paths(args) -> None:
 
     check_output_dir(args.out if args.out else "results", "--out")
     if args.summary:
-        check_output_dir(Path(args.summary).parent, "--summary")
+        try:
+            check_output_dir(Path(args.summary).parent, "--summary")
+        except ConfigError:
+            args.summary = None   # nowhere to write the outcome to
+            raise
 
 
 def _run(args):
@@ -160,7 +164,10 @@ def _run(args):
 
 def cmd_bench(args) -> int:
     from .bench import common, dam_break
+    from .engine.simulation import check_threads
 
+    for n in args.threads:
+        check_threads(n)
     if args.scour or args.soil:
         if args.repeat < 1:
             print(f"error: --repeat must be >= 1, got {args.repeat}", file=sys.stderr)

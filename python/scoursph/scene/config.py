@@ -68,6 +68,9 @@ def describe_error(err: jsonschema.ValidationError, prefix: Iterable = ()) -> st
         return f"{keys}: unknown key (allowed here: {', '.join(allowed)})"
     if err.validator == "required":
         return f"{dotted_key(path)}: {err.message}"
+    if "propertyNames" in err.relative_schema_path or "propertyNames" in err.schema_path:
+        what = err.schema.get("description", "a valid key here")
+        return f"{dotted_key(path)}: the key {err.instance!r} is refused, it must be {what} ({err.message})"
     if err.validator == "enum":
         return f"{dotted_key(path)}: {err.instance!r} is not one of {err.validator_value}"
     return f"{dotted_key(path)}: {err.message}"
@@ -95,7 +98,8 @@ def check_finite(node: Any, prefix: Iterable = ()) -> None:
     if isinstance(node, float) and not math.isfinite(node):
         raise ConfigError(f"{dotted_key(prefix)}: must be a finite number, got {node!r}")
     if isinstance(node, int) and not isinstance(node, bool) and abs(node) > 2 ** 1023:
-        raise ConfigError(f"{dotted_key(prefix)}: {node:.3e} is too large for a number the engine can hold")
+        raise ConfigError(f"{dotted_key(prefix)}: a {len(str(abs(node)))}-digit integer is too large for a "
+                          f"number the engine can hold")
     items = node.items() if isinstance(node, Mapping) else enumerate(node) if isinstance(node, list) else ()
     for k, v in items:
         check_finite(v, [*prefix, k])
