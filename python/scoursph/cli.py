@@ -203,7 +203,10 @@ def cmd_bench(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    from . import __version__
+
     ap = argparse.ArgumentParser(prog="scoursph", description="SPH engine and study pipeline.")
+    ap.add_argument("--version", action="version", version=f"scoursph {__version__}")
     sub = ap.add_subparsers(dest="command", required=True)
 
     r = sub.add_parser("run", help="run one scene config, writing HDF5 + XDMF output",

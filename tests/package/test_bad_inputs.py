@@ -263,3 +263,9 @@ def test_full_disk_reports_the_os_error(tmp_path):
 def test_config_error_is_the_scene_error_class():
     with pytest.raises(ConfigError, match="^time.end: must be a finite number"):
         scene_config.load_config(DAM_BREAK_YAML, ["time.end=.nan"])
+
+
+def test_version(capsys):
+    import scoursph
+    assert cli.main(["--version"]) == 0
+    assert capsys.readouterr().out.strip() == f"scoursph {scoursph.__version__}"
