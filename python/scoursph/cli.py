@@ -1,7 +1,9 @@
 """Command line: ``scoursph run CONFIG`` and ``scoursph bench`` (also ``python -m scoursph``).
 
-Exit codes: 0 done; 1 engine or I/O error; 2 config error; 3 the run went unstable (the output
-file is closed with the last state as its final frame); 130 interrupted.
+Exit codes: 0 done; 1 engine or I/O error, or the output directory is in use by another run
+(the config is fine: the same command succeeds once that run has ended); 2 config error; 3 the
+run went unstable (the output file is closed with the last state as its final frame); 130
+interrupted.
 """
 from __future__ import annotations
 
@@ -11,6 +13,8 @@ import time
 from pathlib import Path
 
 from .errors import ConfigError, ScourSphError, SimulationUnstable
+
+BUSY = "busy"  # the status of a run refused because another run holds its output directory
 
 LOG_EVERY_S = 2.0  # plain progress lines (not a terminal): at most one per this many wall seconds
 
@@ -90,14 +94,17 @@ def _write_summary(path, sim, out_dir, status: str, message: str, rc: int, wall:
 
 def cmd_run(args) -> int:
     rc, sim, status, message = _run(args)
-    if args.summary:
+    if args.summary and status != BUSY:  # a refused run leaves the summary to the run it yields to
         wall = sim.run_wall_s if sim is not None else time.perf_counter() - args.t0
         _write_summary(args.summary, sim, args.out, status, message, rc, wall)
+    if sim is not None:
+        sim.unlock_output()  # after the summary: it belongs to the output the lock guards
     return rc
 
 
 def _run(args):
     """Run one scene; returns (exit code, simulation or None, status, message)."""
+    from .engine.outdir import OutputBusy
     from .engine.simulation import Simulation
 
     args.t0 = time.perf_counter()
@@ -106,6 +113,23 @@ def _run(args):
     except ConfigError as e:
         print(f"config error: {e}", file=sys.stderr)
         return 2, None, "config error", str(e)
+    try:
+        sim.lock_output(args.out)  # before any file of the output directory is looked at
+    except OutputBusy as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1, None, BUSY, str(e)
+    except ScourSphError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1, None, "error", str(e)
+    except OSError as e:  # the directory cannot be created (a file in the way, no permission)
+        msg = f"--out: cannot create the output directory {sim.output_path(args.out).parent}: {e.strerror}"
+        print(f"config error: {msg}", file=sys.stderr)
+        return 2, None, "config error", msg
+    return _run_locked(args, sim)
+
+
+def _run_locked(args, sim):
+    """_run with the output directory's lock held (cmd_run releases it)."""
     path = sim.output_path(args.out)
     print(f"{sim.config['name']}: {sim.n} particles ({int(sim.diagnostics()['n_fluid'])} fluid), "
           f"end time {sim.config['time']['end']:g} s, output {path}", file=sys.stderr)

@@ -9,6 +9,8 @@ import numpy as np
 import xarray as xr
 import yaml
 
+from ..errors import ScourSphError
+
 FIELD_ORDER = ("x", "y", "vx", "vy", "rho", "p", "type", "id", "sxx", "syy", "szz", "sxy", "gamma_max",
                "porosity")  # soil: only with soil; porosity: only with soil and water
 
@@ -170,3 +172,33 @@ class Run:
 def open_run(path: str | os.PathLike) -> Run:
     """Open a run's output (the .h5 file, its directory, or a killed run's .h5.part)."""
     return Run(path)
+
+
+class OutputNotFinished(ScourSphError, ValueError):
+    """An output that its run did not close: still being written, killed, interrupted or torn."""
+
+
+def _finished(status: str | None) -> bool:
+    """Whether the engine closed the output: 'completed', or 'unstable: <why>' (closed with the
+    state at the stop as its last frame; a study reports such a case as failed, with its
+    measurement up to the stop)."""
+    return status == "completed" or (status or "").startswith("unstable")
+
+
+def open_finished(path: str | os.PathLike) -> Run:
+    """Open a run's output for measuring: like :func:`open_run`, but an output its run has not
+    closed (a .part, status 'interrupted', a file another process still writes, an unreadable
+    file) raises OutputNotFinished naming the file and the reason."""
+    try:
+        run = Run(path)
+    except (OSError, KeyError) as e:
+        raise OutputNotFinished(f"{path}: the output cannot be read ({e}); if a run is still writing "
+                                f"it, wait for it to finish") from None
+    status = run.attrs.get("status")
+    if not _finished(status):
+        why = ("no status: its run is still going, or was killed" if status is None
+               else f"status {status!r}")
+        raise OutputNotFinished(f"{run.path} is not a finished run ({why}); finish it with "
+                                f"`scoursph run CONFIG --out {run.path.parent} --resume` and measure the .h5 "
+                                f"it leaves")
+    return run

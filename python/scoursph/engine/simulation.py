@@ -14,6 +14,7 @@ from ..constants import SCREEN, WALL
 from ..errors import ConfigError, ScourSphError, SimulationUnstable
 from ..scene.builder import body_specs, build_scene, flow_specs
 from ..scene.config import config_hash, dump_config, load_config, resolve_config, section
+from .outdir import OutputLock
 from .reader import BODY_SERIES, bodies_dataset
 
 ffi, lib = _core.ffi, _core.lib
@@ -58,6 +59,7 @@ class Simulation:
 
     def __init__(self, config: str | os.PathLike | Mapping, overrides: Iterable[str] = (),
                  threads: int | None = None):
+        self._lock = None  # the output directory's writer lock while this run holds it (lock_output)
         if isinstance(config, (str, os.PathLike)):
             cfg = load_config(config, overrides)
         else:
@@ -263,6 +265,29 @@ class Simulation:
         base = Path(out_dir) if out_dir is not None else Path("results") / self.config["name"]
         return base / f"{self.config['name']}.h5"
 
+    def lock_path(self, out_dir: str | os.PathLike | None = None) -> Path:
+        """The writer's lock file of the output directory: <name>.lock."""
+        return self.output_path(out_dir).with_suffix(".lock")
+
+    def lock_output(self, out_dir: str | os.PathLike | None = None) -> None:
+        """Take the exclusive writer's lock of the output directory (creating the directory),
+        before any of its other files is opened; OutputBusy (naming the holder's pid) when
+        another run holds it.  run() takes it itself when the caller has not."""
+        path = self.lock_path(out_dir)
+        if self._lock is not None and self._lock.path == path:
+            return
+        self.unlock_output()
+        path.parent.mkdir(parents=True, exist_ok=True)
+        lock = OutputLock(path)
+        lock.acquire()
+        self._lock = lock
+
+    def unlock_output(self) -> None:
+        """Release the writer's lock (removing its file), if this run holds one."""
+        if self._lock is not None:
+            self._lock.release()
+            self._lock = None
+
     def checkpoint_path(self, out_dir: str | os.PathLike | None = None) -> Path:
         """The restart checkpoint next to the HDF5 output: <name>.ckpt."""
         return self.output_path(out_dir).with_suffix(".ckpt")
@@ -335,7 +360,9 @@ class Simulation:
         also without ``write``.
 
         With ``write`` the HDF5 file (and XDMF sidecar) go to ``out`` (a directory; default
-        results/<name>/).  If the run goes unstable the last state is written as a final frame,
+        results/<name>/), under the directory's writer lock (lock_output: a second run into the
+        same directory raises OutputBusy before it opens any file there).  If the run goes
+        unstable the last state is written as a final frame,
         the file is closed with a status attribute saying why, and SimulationUnstable is raised.
 
         ``checkpoint_every`` > 0 writes the full state to <name>.ckpt every that many steps
@@ -351,8 +378,19 @@ class Simulation:
         interval = float(interval)
         if not interval > 0:
             raise ValueError(f"run: interval = {interval} s must be > 0")
-        path = ckpt = None
         k = round(self.time / interval) + 1
+        own_lock = write and (self._lock is None or self._lock.path != self.lock_path(out))
+        if own_lock:
+            self.lock_output(out)
+        try:
+            return self._run(t_end, interval, k, out, write, progress, checkpoint_every, resume)
+        finally:
+            if own_lock:
+                self.unlock_output()
+
+    def _run(self, t_end, interval, k, out, write, progress, checkpoint_every, resume) -> Path | None:
+        """run() under the output directory's lock."""
+        path = ckpt = None
         if write:
             path = self.output_path(out)
             ckpt = self.checkpoint_path(out)

@@ -133,9 +133,9 @@ def scour_dataset(h5, bed_neighbours=3):
 
     import xarray as xr
 
-    from ..engine.reader import open_run
+    from ..engine.reader import open_finished
 
-    run = open_run(h5)
+    run = open_finished(h5)
     meta = (run.config.get("metadata") or {}).get("scour")
     if not meta:
         raise ValueError(f"{run.path}: not a scour run (its config has no metadata.scour)")

@@ -25,7 +25,7 @@ import numpy as np
 import xarray as xr
 
 from ..measure.dam_break import dambreak_scales, front_error, front_position, load_front_reference
-from ..engine.reader import open_run
+from ..engine.reader import open_finished
 from ..scene.config import config_hash
 from .design import AXES, axis_attrs
 
@@ -42,8 +42,9 @@ def _history(what: str) -> str:
 
 def dam_break_front(h5: str | os.PathLike, reference: str | os.PathLike, error_window=(0.4, 2.5),
                     t_bar: float = 0.05) -> xr.Dataset:
-    """Front of one dam-break run per frame, and its error against the reference CSV."""
-    run = open_run(h5)
+    """Front of one dam-break run per frame, and its error against the reference CSV (a run that
+    is not finished is refused: reader.open_finished)."""
+    run = open_finished(h5)
     a, g, x_wall = dambreak_scales(run.config)
     diag = run.diagnostics()
     t = np.asarray(run.times, float)
@@ -89,6 +90,7 @@ def measure_case(h5: str | os.PathLike, run_summary: str | os.PathLike, case: st
                  measure: Mapping, study: str = "") -> xr.Dataset:
     """The measurement of one case: the quantity of ``measure`` (the study config's section),
     the run's summary (status, wall time, particles, steps) and the axis values as coordinates."""
+    run = open_finished(h5)  # first: an output its run did not close is refused with the reason
     summ = json.loads(Path(run_summary).read_text())
     q = measure["quantity"]
     fn, keys = QUANTITIES[q]
@@ -98,7 +100,6 @@ def measure_case(h5: str | os.PathLike, run_summary: str | os.PathLike, case: st
         ds[{"wall_s": "run_time"}.get(k, k)] = _var((), summ.get(k, math.nan), units, name)
     for a, v in values.items():
         ds.coords[a] = xr.Variable((), _axis_value(a, v), attrs=axis_attrs(a))
-    run = open_run(h5)
     dx = run.config.get("particles", {}).get("spacing", math.nan)
     ds["particle_spacing"] = _var((), float(dx), "m", "particle spacing")
     ds.attrs.update(case=case, study=study, quantity=q, status=summ["status"], message=summ.get("message", ""),

@@ -1,0 +1,156 @@
+"""`scoursph run` against what a demanding user does to an output directory (issue 27): a second
+run into the same --out, and measurements of outputs that are not finished."""
+import fcntl
+import json
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+import yaml
+
+import scoursph
+from scoursph.engine.reader import OutputNotFinished, open_finished
+from scoursph.study.reduce import measure_case
+
+from scenes import DAM_BREAK_YAML, REPO
+
+SMALL = ["particles.spacing=0.04", "time.end=0.05", "output.interval=0.01"]
+
+
+def scoursph_run(*args, over=SMALL, wait=True):
+    cmd = [sys.executable, "-m", "scoursph", "run", str(DAM_BREAK_YAML), "--threads", "1",
+           *map(str, args), "--set", *over]
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    if not wait:
+        return subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, env=env)
+    return subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=120, stdin=subprocess.DEVNULL)
+
+
+# -- a second writer ---------------------------------------------------------------------
+def test_second_run_into_a_busy_output_is_refused_and_the_first_completes(tmp_path):
+    """The second run is refused (exit 1, naming the directory and the first run's pid) before
+    it opens any file: the first run's .part is not truncated and it ends readable and
+    completed."""
+    out = tmp_path / "o"
+    first = scoursph_run("--out", out, "--checkpoint-every", "50",
+                         over=["particles.spacing=0.02", "time.end=0.4", "output.interval=0.02"], wait=False)
+    part = out / "dam_break.h5.part"
+    deadline = time.time() + 60
+    while not part.exists() and time.time() < deadline and first.poll() is None:
+        time.sleep(0.01)
+    assert first.poll() is None, "the first run ended before the second could start"
+    second = scoursph_run("--out", out, "--resume", "--summary", out / "run.json",
+                          over=["particles.spacing=0.02", "time.end=0.4", "output.interval=0.02"])
+    still_running = first.poll() is None
+    _, err = first.communicate(timeout=120)
+    assert first.returncode == 0, err
+    assert still_running, "the first run ended before the second was refused"
+    assert second.returncode == 1, second.stderr
+    assert f"{out} is in use by another run (pid {first.pid} on " in second.stderr
+    assert "Traceback" not in second.stderr
+    assert not (out / "run.json").exists(), "the refused run wrote no summary over the first's"
+    run = open_finished(out / "dam_break.h5")
+    assert run.complete and run.times[-1] == pytest.approx(0.4)
+    assert not (out / "dam_break.lock").exists(), "a finished run removes its lock file"
+
+
+def test_held_lock_leaves_every_file_untouched(tmp_path):
+    """Under a held lock the refused run truncates, renames and writes nothing."""
+    out = tmp_path / "o"
+    out.mkdir()
+    files = {n: f"{n} of the first run".encode() for n in ("dam_break.h5.part", "dam_break.xdmf", "dam_break.ckpt")}
+    for n, b in files.items():
+        (out / n).write_bytes(b)
+    with open(out / "dam_break.lock", "a+") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        lock.write("4242 somehost\n")
+        lock.flush()
+        r = scoursph_run("--out", out, "--resume", "--checkpoint-every", "20")
+    assert r.returncode == 1 and "pid 4242 on somehost" in r.stderr, r.stderr
+    assert {n: (out / n).read_bytes() for n in files} == files
+    assert sorted(p.name for p in out.iterdir()) == sorted([*files, "dam_break.lock"])
+
+
+def test_stale_lock_file_of_a_killed_run_does_not_block(tmp_path):
+    """The kernel drops the lock of a dead run: a lock file left behind is no obstacle."""
+    out = tmp_path / "o"
+    out.mkdir()
+    (out / "dam_break.lock").write_text("999999 gone\n")
+    r = scoursph_run("--out", out)
+    assert r.returncode == 0, r.stderr
+
+
+# -- measuring an output that is not finished ------------------------------------------------
+def _summary(path, status="completed"):
+    path.write_text(json.dumps(dict(status=status, message="", wall_s=1.0, particles=1, steps=1)))
+    return path
+
+
+def _measure(h5, summary):
+    ref = REPO / "python" / "scoursph" / "data" / "reference" / "martin_moyce_1952_front.csv"
+    return measure_case(h5, summary, "c", {}, {"quantity": "dam_break_front", "reference": str(ref)})
+
+
+class Stop(Exception):
+    pass
+
+
+def _stop_at(step):
+    def progress(st):
+        if st["steps"] >= step:
+            raise Stop
+    return progress
+
+
+def test_measure_refuses_an_output_that_is_not_finished(tmp_path):
+    """A killed run's .part (no status), an interrupted one and an output another process
+    still writes are refused with the reason; a completed one is measured."""
+    sim = scoursph.Simulation(DAM_BREAK_YAML, SMALL)
+    with pytest.raises(Stop):
+        sim.run(out=tmp_path / "killed", checkpoint_every=20, progress=_stop_at(60))
+    with pytest.raises(OutputNotFinished, match=r"dam_break\.h5\.part.*not a finished run.*no status"):
+        _measure(tmp_path / "killed" / "dam_break.h5", _summary(tmp_path / "s.json"))
+
+    sim = scoursph.Simulation(DAM_BREAK_YAML, SMALL)
+    with pytest.raises(Stop):
+        sim.run(out=tmp_path / "interrupted", progress=_stop_at(60))
+    with pytest.raises(OutputNotFinished, match="status 'interrupted'"):
+        _measure(tmp_path / "interrupted" / "dam_break.h5", _summary(tmp_path / "s.json"))
+
+    bad = tmp_path / "torn" / "dam_break.h5"
+    bad.parent.mkdir()
+    bad.write_bytes(b"\x89HDF\r\n\x1a\n" + b"\0" * 100)
+    with pytest.raises(OutputNotFinished, match="cannot be read"):
+        _measure(bad, _summary(tmp_path / "s.json"))
+
+    scoursph.Simulation(DAM_BREAK_YAML, SMALL).run(out=tmp_path / "done")
+    ds = _measure(tmp_path / "done" / "dam_break.h5", _summary(tmp_path / "s.json"))
+    assert ds.attrs["status"] == "completed" and ds.sizes["time"] == 6
+
+
+def test_workflow_measure_script_reports_an_unfinished_output(tmp_path):
+    """workflow/scripts/measure.py exits 1 with the reason in its log, no traceback."""
+    sim = scoursph.Simulation(DAM_BREAK_YAML, SMALL)
+    with pytest.raises(Stop):
+        sim.run(out=tmp_path, checkpoint_every=20, progress=_stop_at(60))
+    ref = REPO / "python" / "scoursph" / "data" / "reference" / "martin_moyce_1952_front.csv"
+    driver = tmp_path / "driver.py"
+    driver.write_text(f"""
+import runpy, types
+sm = types.SimpleNamespace(
+    log=[{str(tmp_path / 'measure.log')!r}],
+    input=types.SimpleNamespace(h5={str(tmp_path / 'dam_break.h5')!r}, summary={str(_summary(tmp_path / 's.json'))!r},
+                                keys=lambda: ["h5", "summary"]),
+    output=types.SimpleNamespace(nc={str(tmp_path / 'measure.nc')!r}),
+    params=types.SimpleNamespace(values={{}}, measure={{"quantity": "dam_break_front", "reference": {str(ref)!r}}}),
+    wildcards=types.SimpleNamespace(case="c"), config={{"study": {{"name": "t"}}}})
+runpy.run_path({str(REPO / 'workflow' / 'scripts' / 'measure.py')!r}, init_globals={{"snakemake": sm}})
+""")
+    r = subprocess.run([sys.executable, str(driver)], capture_output=True, text=True, timeout=60)
+    log = (tmp_path / "measure.log").read_text()
+    assert r.returncode == 1, log
+    assert "not a finished run" in log and "Traceback" not in log
+    assert not (tmp_path / "measure.nc").exists()
+
