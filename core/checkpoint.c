@@ -13,16 +13,19 @@
  * Format (native byte order and sizes, refused on another machine's): "SPHCKPT1", version,
  * a byte-order mark, n, meta, then named records (key, element size, count, bytes) for the
  * scalars and the fields, and an FNV-1a hash of all preceding bytes (catches truncation).
- * Written to PATH.tmp, flushed to disk, then renamed over PATH: a kill at any moment leaves
- * either the previous checkpoint or the new one, never a torn file.
+ * Written to PATH.tmp (created anew, never through a symbolic link: file_create.c), flushed
+ * to disk, then renamed over PATH: a kill at any moment leaves either the previous checkpoint
+ * or the new one, never a torn file.
  */
 #define _POSIX_C_SOURCE 200809L /* fsync, fileno */
+#include <errno.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 #include "sim.h"
+#include "file_create.h"
 #include "emitter.h"
 #include "rigid_body.h"
 #include "probes.h"
@@ -124,8 +127,8 @@ int sph_checkpoint_write(struct sim *s, const char *path, const char *meta)
     if (!path || !*path || strlen(path) > 1000) return sim_error(s, SPH_EINVAL, "%s: bad path", fn);
     char tmp[1024];
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    struct ckpt_io io = { fopen(tmp, "wb"), 14695981039346656037ull, 0 };
-    if (!io.f) return sim_error(s, SPH_EIO, "%s: cannot create '%s'", fn, tmp);
+    struct ckpt_io io = { file_create_new(tmp), 14695981039346656037ull, 0 };
+    if (!io.f) return sim_error(s, SPH_EIO, "%s: cannot create '%s': %s", fn, tmp, strerror(errno));
     write_body(s, &io, meta ? meta : "");
     if (fflush(io.f) || fsync(fileno(io.f))) io.bad = 1;
     if (fclose(io.f)) io.bad = 1;

@@ -27,6 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include "sim.h"
+#include "file_create.h"
 #include "output_hdf5.h"
 #include "rigid_body.h"
 #include "probes.h"
@@ -386,7 +387,9 @@ int sph_output_open(struct sim *s, const char *path, const char *config_yaml, co
     /* v1.8 format: the newest one marks the file 'open for writing' in its superblock, and a
      * killed writer never clears the mark, so readers would refuse every finished frame */
     H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_V18);
-    o->file = H5Fcreate(o->part, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+    /* a new file (O_EXCL) in place of whatever is at PATH.part: a symbolic link planted there
+     * is removed, never followed, and its target is never truncated */
+    o->file = file_unlink_stale(o->part) ? -1 : H5Fcreate(o->part, H5F_ACC_EXCL, H5P_DEFAULT, fapl);
     H5Pclose(fapl);
     if (o->file < 0) {
         free_output(o);
@@ -519,7 +522,8 @@ int sph_output_resume(struct sim *s, const char *path, const char *fields)
     int rc0 = output_new(s, fn, path, fields, &o);
     if (rc0) return rc0;
     set_paths(o, path);
-    o->file = H5Fopen(o->part, H5F_ACC_RDWR, H5P_DEFAULT);
+    /* only the regular file a run left, not the target of a link planted at its name */
+    o->file = file_is_regular(o->part) ? H5Fopen(o->part, H5F_ACC_RDWR, H5P_DEFAULT) : -1;
     if (o->file < 0) {
         free_output(o);
         return sim_error(s, SPH_EIO, "%s: cannot reopen '%s' for appending", fn, o->part);
@@ -571,7 +575,8 @@ static int append_diag(hid_t ds, const struct out_field *f, long row, double v)
     return st < 0 ? -1 : 0;
 }
 
-/* Rewrite the XDMF sidecar listing every frame written so far (temporary file + rename). It
+/* Rewrite the XDMF sidecar listing every frame written so far (temporary file created anew,
+ * never through a symbolic link (file_create.c), then renamed over the sidecar). It
  * names the .part file while the run goes on (so a killed run opens as it is) and the final
  * file once closed. */
 static int write_xdmf(const struct sph_output *o, int closed)
@@ -580,7 +585,7 @@ static int write_xdmf(const struct sph_output *o, int closed)
     snprintf(h5ref, sizeof h5ref, "%s%s", o->h5name, closed ? "" : ".part");
     char tmp[1100];
     snprintf(tmp, sizeof tmp, "%s.tmp", o->xdmf);
-    FILE *f = fopen(tmp, "w");
+    FILE *f = file_create_new(tmp);
     if (!f) return -1;
     fprintf(f, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n"
                "  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");

@@ -112,7 +112,8 @@ int sph_diagnostics(struct sim *s, struct sph_diag *out);
 /* OpenMP threads used by the engine (<= 0 leaves the default). Returns the count in use. */
 int sph_set_threads(int n);
 
-/* HDF5 output: the file is written as path + ".part" and renamed to path on close. An
+/* HDF5 output: the file is written as path + ".part" (created anew: a symbolic link at that
+ * name is removed, never followed) and renamed to path on close. An
  * XDMF sidecar (path with .xdmf) lists the frames for ParaView.  config_yaml is stored
  * verbatim as the root attribute `config`; fields is a space-separated subset of
  * "vx vy rho p" and, in soil scenes, "sxx syy szz sxy gamma_max" and, in seepage scenes,
@@ -151,8 +152,8 @@ int sph_output_resume(struct sim *s, const char *path, const char *fields);
 int sph_output_detach(struct sim *s);
 
 /* Restart checkpoints (checkpoint.c): the full state (every allocated per-particle array,
- * step, time, dt and the other integrator state) written atomically (path + ".tmp", then
- * renamed), with a caller string meta (e.g. the config hash).  Read into a prepared
+ * step, time, dt and the other integrator state) written atomically (path + ".tmp", created
+ * anew without following a symbolic link, then renamed), with a caller string meta (e.g. the config hash).  Read into a prepared
  * simulation of the same scene; meta receives the stored string (meta_cap bytes).  After a
  * successful read, stepping continues bitwise as the run that wrote the file would have. */
 int sph_checkpoint_write(struct sim *s, const char *path, const char *meta);

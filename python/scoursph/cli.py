@@ -77,7 +77,8 @@ class Progress:
 def _write_summary(path, sim, out_dir, status: str, message: str, rc: int, wall: float) -> None:
     """The run's outcome as JSON (the workflow's simulate rule reads it)."""
     import json
-    import os
+
+    from .engine.outdir import write_atomically
 
     d = sim.diagnostics() if sim is not None else {}
     out = dict(status=status, message=message, rc=rc, wall_s=wall,
@@ -87,9 +88,7 @@ def _write_summary(path, sim, out_dir, status: str, message: str, rc: int, wall:
                resumed_from_step=getattr(sim, "resumed_from_step", None))
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
-    tmp = p.with_name(p.name + ".tmp")
-    tmp.write_text(json.dumps(out, indent=1) + "\n")
-    os.replace(tmp, p)
+    write_atomically(p, json.dumps(out, indent=1) + "\n")
 
 
 def cmd_run(args) -> int:

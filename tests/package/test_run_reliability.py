@@ -1,5 +1,6 @@
 """`scoursph run` against what a demanding user does to an output directory (issue 27): a second
-run into the same --out, and measurements of outputs that are not finished."""
+run into the same --out, symbolic links planted at the names of the run's temporary files, and
+measurements of outputs that are not finished."""
 import fcntl
 import json
 import os
@@ -154,3 +155,37 @@ runpy.run_path({str(REPO / 'workflow' / 'scripts' / 'measure.py')!r}, init_globa
     assert "not a finished run" in log and "Traceback" not in log
     assert not (tmp_path / "measure.nc").exists()
 
+
+# -- symbolic links at the names of temporary files -------------------------------------------
+def test_symlinks_at_temporary_names_are_not_followed(tmp_path):
+    """Links planted at <name>.h5.part, <name>.ckpt.tmp, <name>.xdmf.tmp and the summary's
+    .tmp are replaced, not followed: their targets keep their bytes and the run completes."""
+    out = tmp_path / "o"
+    out.mkdir()
+    victims = {}
+    for name in ("dam_break.h5.part", "dam_break.ckpt.tmp", "dam_break.xdmf.tmp", "run.json.tmp"):
+        victim = tmp_path / f"victim_{name}"
+        victim.write_bytes(b"precious " + name.encode())
+        (out / name).symlink_to(victim)
+        victims[victim] = victim.read_bytes()
+    r = scoursph_run("--out", out, "--checkpoint-every", "20", "--summary", out / "run.json")
+    assert r.returncode == 0, r.stderr
+    assert {v: v.read_bytes() for v in victims} == victims
+    assert open_finished(out / "dam_break.h5").complete
+    assert json.loads((out / "run.json").read_text())["status"] == "completed"
+
+
+def test_resume_does_not_open_a_symlinked_part(tmp_path):
+    """A .part that is a link is not reopened for appending (its target is left alone)."""
+    sim = scoursph.Simulation(DAM_BREAK_YAML, SMALL)
+    with pytest.raises(Stop):
+        sim.run(out=tmp_path, checkpoint_every=20, progress=_stop_at(60))
+    part = tmp_path / "dam_break.h5.part"
+    victim = tmp_path / "elsewhere.h5"
+    part.rename(victim)
+    part.symlink_to(victim)
+    before = victim.read_bytes()
+    again = scoursph.Simulation(DAM_BREAK_YAML, SMALL)
+    assert not again.can_resume(tmp_path)
+    again.run(out=tmp_path, checkpoint_every=20, resume=True)
+    assert again.resumed_from_step is None and victim.read_bytes() == before

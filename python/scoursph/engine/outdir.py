@@ -1,5 +1,5 @@
 """Files a run keeps in its output directory besides the output itself: the writer's lock
-(DIR/<name>.lock).
+(DIR/<name>.lock) and small files replaced atomically (the run summary).
 
 The lock is an exclusive ``flock`` on a file of its own, taken before any other file of the
 directory is opened, so a second run into the same directory is refused before it can
@@ -91,3 +91,18 @@ def _read_holder(fd: int) -> str:
         return f"pid {words[0]} on {words[1]}"
     return "pid unknown"
 
+
+def write_atomically(path: str | os.PathLike, text: str) -> Path:
+    """Replace ``path`` by ``text``: written to path.tmp (created anew with O_EXCL |
+    O_NOFOLLOW, so a link planted there is never followed), then renamed over ``path``."""
+    p = Path(path)
+    tmp = p.with_name(p.name + ".tmp")
+    try:
+        os.unlink(tmp)  # a stale file or a link itself, never a link's target
+    except FileNotFoundError:
+        pass
+    fd = os.open(tmp, os.O_WRONLY | os.O_EXCL | _CREATE_FLAGS, 0o644)
+    with os.fdopen(fd, "w") as f:
+        f.write(text)
+    os.replace(tmp, p)
+    return p

@@ -334,6 +334,8 @@ class Simulation:
         part = Path(str(path) + ".part")
         if not ckpt.exists() or self.checkpoint_meta(ckpt).get("config_hash") != config_hash(self.config):
             return False
+        if part.is_symlink() or path.is_symlink():
+            return False  # not the file a run left: never reopened for appending
         if part.exists():
             return _readable_output(part)
         return path.exists() and _readable_output(path) and _status(path) != "completed"
