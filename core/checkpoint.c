@@ -13,9 +13,12 @@
  * Format (native byte order and sizes, refused on another machine's): "SPHCKPT1", version,
  * a byte-order mark, n, meta, then named records (key, element size, count, bytes) for the
  * scalars and the fields, and an FNV-1a hash of all preceding bytes (catches truncation).
- * Written to PATH.tmp (created anew, never through a symbolic link: file_create.c), flushed
- * to disk, then renamed over PATH: a kill at any moment leaves either the previous checkpoint
- * or the new one, never a torn file.
+ * Written to PATH.tmp (created anew, never through a symbolic link: file_create.c) and flushed
+ * to disk; then the checkpoint at PATH, if any, is renamed to PATH.prev and PATH.tmp to PATH.
+ * The last two checkpoints are kept, so one damaged after it was written (a disk error, a
+ * truncated copy) still leaves the one before; a kill between the two renames leaves PATH.prev
+ * alone, which a resumed run then uses (engine/simulation.py, choose_checkpoint).
+ * sph_checkpoint_verify reads a file through without a simulation and says what is wrong.
  */
 #define _POSIX_C_SOURCE 200809L /* fsync, fileno */
 #include <errno.h>
@@ -34,6 +37,7 @@
 #define CKPT_VERSION 1u
 #define CKPT_BOM 0x01020304u
 #define CKPT_KEY_MAX 64
+#define CKPT_HASH0 14695981039346656037ull /* FNV-1a offset basis */
 
 /* Integrator state outside the particle arrays; add new scalar state here. */
 struct ckpt_scalar { const char *key; void *ptr; size_t size; };
@@ -127,7 +131,7 @@ int sph_checkpoint_write(struct sim *s, const char *path, const char *meta)
     if (!path || !*path || strlen(path) > 1000) return sim_error(s, SPH_EINVAL, "%s: bad path", fn);
     char tmp[1024];
     snprintf(tmp, sizeof tmp, "%s.tmp", path);
-    struct ckpt_io io = { file_create_new(tmp), 14695981039346656037ull, 0 };
+    struct ckpt_io io = { file_create_new(tmp), CKPT_HASH0, 0 };
     if (!io.f) return sim_error(s, SPH_EIO, "%s: cannot create '%s': %s", fn, tmp, strerror(errno));
     write_body(s, &io, meta ? meta : "");
     if (fflush(io.f) || fsync(fileno(io.f))) io.bad = 1;
@@ -136,9 +140,15 @@ int sph_checkpoint_write(struct sim *s, const char *path, const char *meta)
         remove(tmp);
         return sim_error(s, SPH_EIO, "%s: writing '%s' failed", fn, tmp);
     }
+    char prev[1024];
+    snprintf(prev, sizeof prev, "%s.prev", path);
+    if (rename(path, prev) && errno != ENOENT) {
+        remove(tmp);
+        return sim_error(s, SPH_EIO, "%s: cannot rename '%s' to '%s': %s", fn, path, prev, strerror(errno));
+    }
     if (rename(tmp, path)) {
         remove(tmp);
-        return sim_error(s, SPH_EIO, "%s: cannot rename '%s' to '%s'", fn, tmp, path);
+        return sim_error(s, SPH_EIO, "%s: cannot rename '%s' to '%s': %s", fn, tmp, path, strerror(errno));
     }
     return 0;
 }
@@ -248,6 +258,69 @@ static int read_body(struct sim *s, struct ckpt_io *io, const char *path, char *
     return sim_restore_coupling(s); /* the drag pair state the next kick uses */
 }
 
+/* Read and hash n bytes without keeping them. */
+static void skip(struct ckpt_io *io, uint64_t n)
+{
+    unsigned char buf[1 << 16];
+    while (n > 0 && !io->bad) {
+        size_t k = n < sizeof buf ? (size_t)n : sizeof buf;
+        get(io, buf, k);
+        n -= k;
+    }
+}
+
+/* The structure and the hash of a whole checkpoint file; NULL if sound, else what is wrong. */
+static const char *verify_body(struct ckpt_io *io)
+{
+    char magic[8];
+    uint32_t version = 0, bom = 0, ml = 0;
+    int64_t n = 0;
+    get(io, magic, 8);
+    get(io, &version, sizeof version);
+    get(io, &bom, sizeof bom);
+    if (io->bad) return "is truncated (shorter than its header)";
+    if (memcmp(magic, CKPT_MAGIC, 8)) return "is not a checkpoint (its first bytes are not " CKPT_MAGIC ")";
+    if (version != CKPT_VERSION || bom != CKPT_BOM) return "was written by another engine version or machine";
+    get(io, &n, sizeof n);
+    get(io, &ml, sizeof ml);
+    if (io->bad) return "is truncated (shorter than its header)";
+    if (n <= 0 || n > 1000000000LL || ml > (1u << 20)) return "is corrupt (a bad header)";
+    skip(io, ml);
+    for (int part = 0; part < 2 && !io->bad; part++) { /* the scalar records, then the arrays */
+        uint32_t m = 0;
+        get(io, &m, sizeof m);
+        for (uint32_t r = 0; r < m && !io->bad; r++) {
+            char key[CKPT_KEY_MAX];
+            uint32_t size;
+            int64_t count;
+            if (get_record_head(io, key, &size, &count))
+                return io->bad ? "is truncated (it ends inside its data)" : "is corrupt (a bad record header)";
+            if (count < 0 || (part == 1 && count != n)) return "is corrupt (a bad record header)";
+            skip(io, (uint64_t)size * (uint64_t)count);
+        }
+    }
+    uint64_t want = io->hash, got = 0;
+    get(io, &got, sizeof got);
+    if (io->bad) return "is truncated (it ends inside its data)";
+    if (got != want) return "is corrupt (its checksum does not match its contents)";
+    if (fgetc(io->f) != EOF) return "is corrupt (bytes after its end)";
+    return NULL;
+}
+
+int sph_checkpoint_verify(const char *path, char *why, long why_cap)
+{
+    if (!path || !why || why_cap < 1) return SPH_EINVAL;
+    struct ckpt_io io = { fopen(path, "rb"), CKPT_HASH0, 0 };
+    if (!io.f) {
+        snprintf(why, (size_t)why_cap, "cannot be opened: %s", strerror(errno));
+        return SPH_EIO;
+    }
+    const char *bad = verify_body(&io);
+    fclose(io.f);
+    snprintf(why, (size_t)why_cap, "%s", bad ? bad : "");
+    return bad ? SPH_EINVAL : 0;
+}
+
 int sph_checkpoint_meta(const char *path, char *meta, long meta_cap)
 {
     if (!path || !meta || meta_cap < 1) return SPH_EINVAL;
@@ -271,7 +344,7 @@ int sph_checkpoint_read(struct sim *s, const char *path, char *meta, long meta_c
     const char *fn = "sph_checkpoint_read";
     if (!s->prepared) return sim_error(s, SPH_ESTATE, "%s: prepare the same scene first", fn);
     if (!meta || meta_cap < 1) return sim_error(s, SPH_EINVAL, "%s: no buffer for the meta string", fn);
-    struct ckpt_io io = { fopen(path, "rb"), 14695981039346656037ull, 0 };
+    struct ckpt_io io = { fopen(path, "rb"), CKPT_HASH0, 0 };
     if (!io.f) return sim_error(s, SPH_EIO, "%s: cannot open '%s'", fn, path);
     int rc = read_body(s, &io, path, meta, meta_cap);
     fclose(io.f);

@@ -160,6 +160,11 @@ int sph_checkpoint_write(struct sim *s, const char *path, const char *meta);
 int sph_checkpoint_read(struct sim *s, const char *path, char *meta, long meta_cap);
 /* Only the meta string of a checkpoint file (0; SPH_EIO unreadable; SPH_EINVAL not a checkpoint). */
 int sph_checkpoint_meta(const char *path, char *meta, long meta_cap);
+/* Write keeps the checkpoint it replaces as path + ".prev".  Verify reads a checkpoint file
+ * through, its structure and checksum, without a simulation: 0 sound; SPH_EIO unreadable,
+ * SPH_EINVAL truncated or corrupt; `why` (why_cap bytes) receives what is wrong, e.g. "is
+ * truncated (it ends inside its data)". */
+int sph_checkpoint_verify(const char *path, char *why, long why_cap);
 
 /* Rigid bodies moved at a prescribed velocity (a footing; rigid_body.c).  A body is made of
  * SPH_WALL particles whose i32 field `body` holds its number k = 1..params.n_bodies (0: not a

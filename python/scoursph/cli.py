@@ -129,17 +129,18 @@ def _run(args):
 
 def _run_locked(args, sim):
     """_run with the output directory's lock held (cmd_run releases it)."""
+    from .engine.simulation import CheckpointUnusable
     path = sim.output_path(args.out)
     print(f"{sim.config['name']}: {sim.n} particles ({int(sim.diagnostics()['n_fluid'])} fluid), "
           f"end time {sim.config['time']['end']:g} s, output {path}", file=sys.stderr)
-    ckpt = sim.checkpoint_path(args.out)
-    resuming = bool(args.resume and sim.can_resume(args.out))
+    resuming = False
+    if args.resume:
+        try:
+            resuming = _report_resume_point(sim, args.out)
+        except CheckpointUnusable as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 1, sim, "error", str(e)
     progress = Progress(resumed=resuming)
-    if resuming:
-        print(f"resuming from the checkpoint {ckpt}", file=sys.stderr)
-    elif args.resume and ckpt.exists():
-        print(f"the checkpoint {ckpt} is of another config or its output cannot be reopened: starting afresh",
-              file=sys.stderr)
     try:
         sim.run(out=args.out, progress=progress, checkpoint_every=args.checkpoint_every, resume=args.resume)
         if sim.resumed_from_step is not None:
@@ -168,6 +169,23 @@ def _run_locked(args, sim):
     print(f"wall time: {wall:.2f} s ({sim.wall_time:.2f} s stepping), steps: {sim.steps}, "
           f"particle-steps/s: {rate:.3g}")
     return 0, sim, "completed", ""
+
+
+def _report_resume_point(sim, out) -> bool:
+    """Say which checkpoint --resume continues from (warning about any passed over) or why it
+    starts afresh; whether it resumes.  CheckpointUnusable when none of them can be read."""
+    start, notes = sim.choose_checkpoint(out)
+    for note in notes:
+        print(f"warning: {note}", file=sys.stderr)
+    if start is None:
+        return False
+    if not sim.can_resume(out):
+        print(f"the output of the checkpoint {start} cannot be reopened: starting afresh", file=sys.stderr)
+        return False
+    previous = " (the previous one)" if start == sim.previous_checkpoint_path(out) else ""
+    print(f"resuming from the checkpoint {start}{previous}, step {sim.checkpoint_meta(start).get('step')}",
+          file=sys.stderr)
+    return True
 
 
 def cmd_bench(args) -> int:
@@ -220,10 +238,13 @@ def build_parser() -> argparse.ArgumentParser:
                    help="override a config key, dotted path, value parsed as YAML (e.g. particles.spacing=0.02)")
     r.add_argument("--threads", type=int, metavar="N", help="OpenMP threads (default: OMP_NUM_THREADS or all cores)")
     r.add_argument("--checkpoint-every", type=int, default=0, metavar="N",
-                   help="write the full state to DIR/<name>.ckpt every N steps (atomically; 0: never)")
+                   help="write the full state to DIR/<name>.ckpt every N steps (atomically), keeping the one "
+                        "before as DIR/<name>.ckpt.prev (0: never)")
     r.add_argument("--resume", action="store_true",
-                   help="continue from DIR/<name>.ckpt when there is one (bitwise as an uninterrupted run), "
-                        "else start afresh")
+                   help="continue from DIR/<name>.ckpt when there is one (bitwise as an uninterrupted run; if it "
+                        "is corrupt, from DIR/<name>.ckpt.prev with a warning), else start afresh; if neither "
+                        "can be read, exit 1 naming them: to start afresh then, run without --resume (a run "
+                        "without --resume always starts from t = 0, replacing the output and checkpoints)")
     r.add_argument("--summary", metavar="JSON", help="write the outcome (status, message, exit code, wall time, "
                                                      "steps, particles) to this JSON file, also when the run fails")
     r.set_defaults(func=cmd_run)

@@ -232,3 +232,91 @@ def test_resume_with_emitters_bodies_and_coupling_is_bitwise(tmp_path, make, eve
                     g.visititems(lambda k, v: out.__setitem__(k, v[...].tobytes()) if isinstance(v, h5py.Dataset) else None)
                     return out
                 assert items(a[grp]) == items(b[grp])
+
+
+SMALL = ["particles.spacing=0.04", "time.end=0.05", "output.interval=0.01"]
+
+
+def _cut(out, every=20, stop=70):
+    """A run stopped after `stop` steps with checkpoints every `every`: <name>.ckpt at the last
+    multiple, <name>.ckpt.prev at the one before."""
+    first = scoursph.Simulation(DAM_BREAK_YAML, SMALL, threads=1)
+    with pytest.raises(Stop):
+        first.run(out=out, checkpoint_every=every, progress=stop_after(stop))
+    return out / "dam_break.ckpt", out / "dam_break.ckpt.prev"
+
+
+def _resume_cli(out, *extra):
+    args = [sys.executable, "-m", "scoursph", "run", DAM_BREAK_YAML, "--threads", "1", "--checkpoint-every", "20",
+            "--out", out, *extra, "--set", *SMALL]
+    return subprocess.run(args, capture_output=True, text=True, timeout=120, env=dict(os.environ, OMP_NUM_THREADS="1"))
+
+
+def test_checkpoint_write_keeps_the_previous_and_verify_says_what_is_wrong(tmp_path):
+    sim = scoursph.Simulation(DAM_BREAK_YAML, ["particles.spacing=0.06"])
+    p = tmp_path / "c.ckpt"
+    sim.step(3)
+    sim.write_checkpoint(p)
+    sim.step(2)
+    sim.write_checkpoint(p)
+    prev = tmp_path / "c.ckpt.prev"
+    assert sim.checkpoint_meta(p)["step"] == 5 and sim.checkpoint_meta(prev)["step"] == 3
+    assert sim.checkpoint_problem(p) is None and sim.checkpoint_problem(prev) is None
+    blob = p.read_bytes()
+    cases = {"truncated": (blob[: len(blob) // 2], "is truncated"),
+             "flipped": (blob[:-200] + bytes([blob[-200] ^ 1]) + blob[-199:], "checksum does not match"),
+             "empty": (b"", "is truncated"), "other": (b"x" * 100, "is not a checkpoint"),
+             "longer": (blob + b"\0", "bytes after its end")}
+    for name, (data, why) in cases.items():
+        p.write_bytes(data)
+        assert why in sim.checkpoint_problem(p), name
+    other = scoursph.Simulation(DAM_BREAK_YAML, ["particles.spacing=0.06", "time.end=0.3"])
+    assert other.checkpoint_problem(prev) == "was written by another config"
+    assert "cannot be opened" in sim.checkpoint_problem(tmp_path / "none")
+
+
+@pytest.mark.parametrize("damage", ["truncate", "flip", "remove"])
+def test_corrupt_newest_checkpoint_falls_back_to_the_previous(tmp_path, damage, restore_threads):
+    """--resume with a damaged <name>.ckpt (or none: a kill between the two renames of a
+    checkpoint write) warns, continues from <name>.ckpt.prev and still ends bitwise as an
+    uninterrupted run."""
+    ref = scoursph.Simulation(DAM_BREAK_YAML, SMALL, threads=1)
+    ref.run(out=tmp_path / "ref")
+    ckpt, prev = _cut(tmp_path / "cut")
+    assert scoursph.Simulation.checkpoint_meta(ckpt)["step"] == 60 and scoursph.Simulation.checkpoint_meta(prev)["step"] == 40
+    blob = ckpt.read_bytes()
+    if damage == "truncate":
+        ckpt.write_bytes(blob[: len(blob) // 3])
+    elif damage == "flip":
+        ckpt.write_bytes(blob[:-200] + bytes([blob[-200] ^ 0xFF]) + blob[-199:])
+    else:
+        ckpt.unlink()
+    r = _resume_cli(tmp_path / "cut", "--resume")
+    assert r.returncode == 0, r.stderr
+    if damage != "remove":
+        why = "is truncated" if damage == "truncate" else "is corrupt"
+        assert f"warning: the checkpoint {ckpt} {why}" in r.stderr
+    assert f"resuming from the checkpoint {prev} (the previous one), step 40" in r.stderr
+    assert "(resumed from step 40)" in r.stderr
+    assert frames(tmp_path / "ref" / "dam_break.h5") == frames(tmp_path / "cut" / "dam_break.h5")
+    assert not ckpt.exists() and not prev.exists()
+
+
+def test_both_checkpoints_bad_exits_naming_them_and_the_way_out(tmp_path, restore_threads):
+    """Neither checkpoint readable: exit 1 (no traceback, no 'config error') naming both files
+    and how to start afresh, leaving every file as it was; running without --resume then
+    starts from t = 0 and completes."""
+    ckpt, prev = _cut(tmp_path)
+    ckpt.write_bytes(ckpt.read_bytes()[:1000])
+    prev.write_bytes(b"")
+    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    r = _resume_cli(tmp_path, "--resume")
+    assert r.returncode == 1, r.stderr
+    assert "Traceback" not in r.stderr and "config error" not in r.stderr
+    assert f"the checkpoint {ckpt} is truncated" in r.stderr and f"the checkpoint {prev} is truncated" in r.stderr
+    assert "run without --resume" in r.stderr
+    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
+    r = _resume_cli(tmp_path)
+    assert r.returncode == 0, r.stderr
+    assert scoursph.open_run(tmp_path / "dam_break.h5").complete
+    assert not ckpt.exists() and not prev.exists()

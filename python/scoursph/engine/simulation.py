@@ -42,6 +42,13 @@ def _readable_output(path: Path) -> bool:
         return False
 
 
+class CheckpointUnusable(ScourSphError):
+    """--resume found checkpoints, but neither the newest nor the previous one can be read."""
+
+
+ANOTHER_CONFIG = "was written by another config"
+
+
 def _status(path: Path) -> str:
     import h5py
     with h5py.File(path, "r") as f:
@@ -292,8 +299,54 @@ class Simulation:
         """The restart checkpoint next to the HDF5 output: <name>.ckpt."""
         return self.output_path(out_dir).with_suffix(".ckpt")
 
+    def previous_checkpoint_path(self, out_dir: str | os.PathLike | None = None) -> Path:
+        """The checkpoint before the newest, kept by write_checkpoint: <name>.ckpt.prev."""
+        return self.output_path(out_dir).with_suffix(".ckpt.prev")
+
+    def checkpoint_problem(self, path: str | os.PathLike) -> str | None:
+        """None if ``path`` is a sound checkpoint of this config, else what is wrong with it
+        ("is truncated (...)", "is corrupt (...)", ANOTHER_CONFIG, ...)."""
+        why = ffi.new("char[]", 256)
+        if lib.sph_checkpoint_verify(str(path).encode(), why, len(why)) != 0:
+            return ffi.string(why).decode(errors="replace")
+        if self.checkpoint_meta(path).get("config_hash") != config_hash(self.config):
+            return ANOTHER_CONFIG
+        return None
+
+    def choose_checkpoint(self, out_dir: str | os.PathLike | None = None) -> tuple[Path | None, list[str]]:
+        """The checkpoint a resumed run continues from, and warnings about the ones passed over.
+
+        The newest (<name>.ckpt) when it is sound, else the previous (<name>.ckpt.prev), with a
+        warning saying what is wrong with the newest.  (None, []) without checkpoints, and
+        (None, [why]) when the newest is of another config (the case changed: start afresh).
+        Raises CheckpointUnusable, naming the files and the way out, when checkpoints exist but
+        none of them can be used."""
+        notes = []
+        for p in (self.checkpoint_path(out_dir), self.previous_checkpoint_path(out_dir)):
+            if not p.exists():
+                continue
+            why = self.checkpoint_problem(p)
+            if why is None:
+                return p, notes
+            if why == ANOTHER_CONFIG and not notes:
+                return None, [f"the checkpoint {p} {why}: starting afresh"]
+            notes.append(f"the checkpoint {p} {why}")
+        if not notes:
+            return None, []
+        raise CheckpointUnusable(
+            "; ".join(notes) + ", and there is no other to resume from. To start afresh from t = 0, run "
+            f"without --resume (this replaces {self.output_path(out_dir)}.part and these checkpoints)")
+
+    def _remove_checkpoints(self, out_dir: str | os.PathLike | None) -> None:
+        """Remove the checkpoints of the output in ``out_dir`` (and a temporary file a killed
+        checkpoint write left)."""
+        ckpt = self.checkpoint_path(out_dir)
+        for p in (ckpt, self.previous_checkpoint_path(out_dir), Path(str(ckpt) + ".tmp")):
+            p.unlink(missing_ok=True)
+
     def write_checkpoint(self, path: str | os.PathLike, frames: int = 0) -> None:
-        """Write the full state to ``path`` atomically (checkpoint.c); ``frames`` = frames written."""
+        """Write the full state to ``path`` atomically (checkpoint.c), the checkpoint it replaces
+        kept as path.prev; ``frames`` = frames written."""
         meta = dict(config_hash=config_hash(self.config), frames=int(frames), step=self.steps, time=self.time,
                     stepping_s=self.wall_time, run_wall_s=self.run_wall_s)
         self._check(lib.sph_checkpoint_write(self._sim, str(path).encode(), json.dumps(meta).encode()))
@@ -328,27 +381,40 @@ class Simulation:
         return self.wall_before + _time.perf_counter() - self._created
 
     def can_resume(self, out_dir: str | os.PathLike | None = None) -> bool:
-        """Whether run(resume=True) would continue from a checkpoint: there is one, and the
-        output it belongs to (<name>.h5.part, or an interrupted <name>.h5) can be reopened."""
-        path, ckpt = self.output_path(out_dir), self.checkpoint_path(out_dir)
-        part = Path(str(path) + ".part")
-        if not ckpt.exists() or self.checkpoint_meta(ckpt).get("config_hash") != config_hash(self.config):
+        """Whether run(resume=True) would continue from a checkpoint: there is a usable one
+        (choose_checkpoint), and the output it belongs to (<name>.h5.part, or an interrupted
+        <name>.h5) can be reopened."""
+        try:
+            return self._resume_point(out_dir) is not None
+        except CheckpointUnusable:
             return False
+
+    def _resume_point(self, out_dir: str | os.PathLike | None) -> Path | None:
+        """The checkpoint run(resume=True) continues from, None to start afresh."""
+        ckpt, _ = self.choose_checkpoint(out_dir)
+        return ckpt if ckpt is not None and self._output_reopenable(out_dir) else None
+
+    def _output_reopenable(self, out_dir: str | os.PathLike | None) -> bool:
+        path = self.output_path(out_dir)
+        part = Path(str(path) + ".part")
         if part.is_symlink() or path.is_symlink():
             return False  # not the file a run left: never reopened for appending
         if part.exists():
             return _readable_output(part)
         return path.exists() and _readable_output(path) and _status(path) != "completed"
 
-    def _open_output(self, path: Path, fields: str, resume: bool, ckpt: Path) -> int:
-        """Open (or, resuming from ckpt, continue) the output; returns the frames written so far."""
+    def _open_output(self, path: Path, fields: str, resume: bool) -> int:
+        """Open (or, resuming from a checkpoint, continue) the output; returns the frames
+        written so far."""
         part = Path(str(path) + ".part")
-        if resume and self.can_resume(path.parent):
+        start = self._resume_point(path.parent) if resume else None
+        if start is not None:
             if not part.exists():
                 os.replace(path, part)  # an interrupted run closed its output: continue it
-            meta = self.read_checkpoint(ckpt)
+            meta = self.read_checkpoint(start)
             self._check(lib.sph_output_resume(self._sim, str(path).encode(), fields.encode()))
             return int(meta["frames"])
+        self._remove_checkpoints(path.parent)  # they belong to the output this start replaces
         self._check(lib.sph_output_open(self._sim, str(path).encode(), self._config_yaml().encode(),
                                         fields.encode()))
         self._check(lib.sph_output_frame(self._sim))
@@ -368,11 +434,13 @@ class Simulation:
         the file is closed with a status attribute saying why, and SimulationUnstable is raised.
 
         ``checkpoint_every`` > 0 writes the full state to <name>.ckpt every that many steps
-        (after the frames of that step).  ``resume`` continues from that checkpoint when there
-        is one of this config and its output can be reopened (can_resume), bitwise as if the
-        run had not stopped, and starts afresh otherwise; an interrupted run keeps its
-        checkpoint and its <name>.h5.part for that.  A finished run
-        (completed or unstable) removes its checkpoint.
+        (after the frames of that step), keeping the one before as <name>.ckpt.prev.
+        ``resume`` continues from the newest sound checkpoint of this config when its output
+        can be reopened (can_resume, choose_checkpoint: a corrupt newest falls back to the
+        previous), bitwise as if the run had not stopped, and starts afresh otherwise;
+        CheckpointUnusable when checkpoints exist but none can be read.  An interrupted run
+        keeps its checkpoints and its <name>.h5.part for that.  A start afresh and a finished
+        run (completed or unstable) remove the checkpoints.
         """
         t_end = float(until if until is not None else self.config["time"]["end"])
         if interval is None:
@@ -400,7 +468,7 @@ class Simulation:
             default = (["vx", "vy", "rho", "p"] + (SOIL_OUTPUT if self.params["soil"] else [])
                        + (["porosity"] if self.params["seepage"] else []))
             fields = " ".join(self.config.get("output", {}).get("fields", default))
-            k = self._open_output(path, fields, resume, ckpt)
+            k = self._open_output(path, fields, resume)
         self._record_bodies()
         every = int(checkpoint_every) if write else 0
         next_ckpt = (self.steps // every + 1) * every if every else None
@@ -423,7 +491,7 @@ class Simulation:
             if write:
                 lib.sph_output_frame(self._sim)
                 lib.sph_output_close(self._sim, str(e).encode())
-                ckpt.unlink(missing_ok=True)
+                self._remove_checkpoints(out)
             raise
         except BaseException:
             if write and every:
@@ -433,7 +501,7 @@ class Simulation:
             raise
         if write:
             self._check(lib.sph_output_close(self._sim, b"completed"))
-            ckpt.unlink(missing_ok=True)
+            self._remove_checkpoints(out)
         return path
 
     def _config_yaml(self) -> str:
