@@ -320,3 +320,15 @@ def test_both_checkpoints_bad_exits_naming_them_and_the_way_out(tmp_path, restor
     assert r.returncode == 0, r.stderr
     assert scoursph.open_run(tmp_path / "dam_break.h5").complete
     assert not ckpt.exists() and not prev.exists()
+
+
+def test_output_that_cannot_be_continued_names_the_way_out(tmp_path, restore_threads):
+    """A .part that opens but cannot be continued (here its diagnostics are gone) stops --resume
+    with exit 1 and says how to start afresh, instead of a bare engine message."""
+    import h5py
+    _cut(tmp_path)
+    with h5py.File(tmp_path / "dam_break.h5.part", "r+") as f:
+        del f["diagnostics/ekin"]
+    r = _resume_cli(tmp_path, "--resume")
+    assert r.returncode == 1, r.stderr
+    assert "not an scoursph output that can be continued" in r.stderr and "run without --resume" in r.stderr

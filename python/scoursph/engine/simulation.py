@@ -412,7 +412,11 @@ class Simulation:
             if not part.exists():
                 os.replace(path, part)  # an interrupted run closed its output: continue it
             meta = self.read_checkpoint(start)
-            self._check(lib.sph_output_resume(self._sim, str(path).encode(), fields.encode()))
+            try:
+                self._check(lib.sph_output_resume(self._sim, str(path).encode(), fields.encode()))
+            except ScourSphError as e:  # e.g. a .part torn by a kill in the middle of a frame write
+                raise ScourSphError(f"{e}; to start afresh from t = 0, run without --resume (this replaces "
+                                    f"{part} and the checkpoints)") from None
             return int(meta["frames"])
         self._remove_checkpoints(path.parent)  # they belong to the output this start replaces
         self._check(lib.sph_output_open(self._sim, str(path).encode(), self._config_yaml().encode(),
