@@ -112,7 +112,8 @@ int sph_diagnostics(struct sim *s, struct sph_diag *out);
 /* OpenMP threads used by the engine (<= 0 leaves the default). Returns the count in use. */
 int sph_set_threads(int n);
 
-/* HDF5 output: the file is written as path + ".part" and renamed to path on close. An
+/* HDF5 output: the file is written as path + ".part" (created anew: a symbolic link at that
+ * name is removed, never followed) and renamed to path on close. An
  * XDMF sidecar (path with .xdmf) lists the frames for ParaView.  config_yaml is stored
  * verbatim as the root attribute `config`; fields is a space-separated subset of
  * "vx vy rho p" and, in soil scenes, "sxx syy szz sxy gamma_max" and, in seepage scenes,
@@ -151,14 +152,19 @@ int sph_output_resume(struct sim *s, const char *path, const char *fields);
 int sph_output_detach(struct sim *s);
 
 /* Restart checkpoints (checkpoint.c): the full state (every allocated per-particle array,
- * step, time, dt and the other integrator state) written atomically (path + ".tmp", then
- * renamed), with a caller string meta (e.g. the config hash).  Read into a prepared
+ * step, time, dt and the other integrator state) written atomically (path + ".tmp", created
+ * anew without following a symbolic link, then renamed), with a caller string meta (e.g. the config hash).  Read into a prepared
  * simulation of the same scene; meta receives the stored string (meta_cap bytes).  After a
  * successful read, stepping continues bitwise as the run that wrote the file would have. */
 int sph_checkpoint_write(struct sim *s, const char *path, const char *meta);
 int sph_checkpoint_read(struct sim *s, const char *path, char *meta, long meta_cap);
 /* Only the meta string of a checkpoint file (0; SPH_EIO unreadable; SPH_EINVAL not a checkpoint). */
 int sph_checkpoint_meta(const char *path, char *meta, long meta_cap);
+/* Write keeps the checkpoint it replaces as path + ".prev".  Verify reads a checkpoint file
+ * through, its structure and checksum, without a simulation: 0 sound; SPH_EIO unreadable,
+ * SPH_EINVAL truncated or corrupt; `why` (why_cap bytes) receives what is wrong, e.g. "is
+ * truncated (it ends inside its data)". */
+int sph_checkpoint_verify(const char *path, char *why, long why_cap);
 
 /* Rigid bodies moved at a prescribed velocity (a footing; rigid_body.c).  A body is made of
  * SPH_WALL particles whose i32 field `body` holds its number k = 1..params.n_bodies (0: not a

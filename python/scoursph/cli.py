@@ -1,7 +1,9 @@
 """Command line: ``scoursph run CONFIG`` and ``scoursph bench`` (also ``python -m scoursph``).
 
-Exit codes: 0 done; 1 engine or I/O error; 2 config error; 3 the run went unstable (the output
-file is closed with the last state as its final frame); 130 interrupted.
+Exit codes: 0 done; 1 engine or I/O error, or the output directory is in use by another run
+(the config is fine: the same command succeeds once that run has ended); 2 config error; 3 the
+run went unstable (the output file is closed with the last state as its final frame); 130
+interrupted.
 """
 from __future__ import annotations
 
@@ -11,6 +13,8 @@ import time
 from pathlib import Path
 
 from .errors import ConfigError, ScourSphError, SimulationUnstable
+
+BUSY = "busy"  # the status of a run refused because another run holds its output directory
 
 LOG_EVERY_S = 2.0  # plain progress lines (not a terminal): at most one per this many wall seconds
 
@@ -73,7 +77,8 @@ class Progress:
 def _write_summary(path, sim, out_dir, status: str, message: str, rc: int, wall: float) -> None:
     """The run's outcome as JSON (the workflow's simulate rule reads it)."""
     import json
-    import os
+
+    from .engine.outdir import write_atomically
 
     d = sim.diagnostics() if sim is not None else {}
     out = dict(status=status, message=message, rc=rc, wall_s=wall,
@@ -83,16 +88,16 @@ def _write_summary(path, sim, out_dir, status: str, message: str, rc: int, wall:
                resumed_from_step=getattr(sim, "resumed_from_step", None))
     p = Path(path)
     p.parent.mkdir(parents=True, exist_ok=True)
-    tmp = p.with_name(p.name + ".tmp")
-    tmp.write_text(json.dumps(out, indent=1) + "\n")
-    os.replace(tmp, p)
+    write_atomically(p, json.dumps(out, indent=1) + "\n")
 
 
 def cmd_run(args) -> int:
     rc, sim, status, message = _run(args)
-    if args.summary:
+    if args.summary and status != BUSY:  # a refused run leaves the summary to the run it yields to
         wall = sim.run_wall_s if sim is not None else time.perf_counter() - args.t0
         _write_summary(args.summary, sim, args.out, status, message, rc, wall)
+    if sim is not None:
+        sim.unlock_output()  # after the summary: it belongs to the output the lock guards
     return rc
 
 
@@ -112,6 +117,7 @@ def _check_run_paths(args) -> None:
 
 def _run(args):
     """Run one scene; returns (exit code, simulation or None, status, message)."""
+    from .engine.outdir import OutputBusy
     from .engine.simulation import Simulation
 
     args.t0 = time.perf_counter()
@@ -121,17 +127,35 @@ def _run(args):
     except ConfigError as e:
         print(f"config error: {e}", file=sys.stderr)
         return 2, None, "config error", str(e)
+    try:
+        sim.lock_output(args.out)  # before any file of the output directory is looked at
+    except OutputBusy as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1, None, BUSY, str(e)
+    except ScourSphError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1, None, "error", str(e)
+    except OSError as e:  # the directory cannot be created (a file in the way, no permission)
+        msg = f"--out: cannot create the output directory {sim.output_path(args.out).parent}: {e.strerror}"
+        print(f"config error: {msg}", file=sys.stderr)
+        return 2, None, "config error", msg
+    return _run_locked(args, sim)
+
+
+def _run_locked(args, sim):
+    """_run with the output directory's lock held (cmd_run releases it)."""
+    from .engine.simulation import CheckpointUnusable
     path = sim.output_path(args.out)
     print(f"{sim.config['name']}: {sim.n} particles ({int(sim.diagnostics()['n_fluid'])} fluid), "
           f"end time {sim.config['time']['end']:g} s, output {path}", file=sys.stderr)
-    ckpt = sim.checkpoint_path(args.out)
-    resuming = bool(args.resume and sim.can_resume(args.out))
+    resuming = False
+    if args.resume:
+        try:
+            resuming = _report_resume_point(sim, args.out)
+        except CheckpointUnusable as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 1, sim, "error", str(e)
     progress = Progress(resumed=resuming)
-    if resuming:
-        print(f"resuming from the checkpoint {ckpt}", file=sys.stderr)
-    elif args.resume and ckpt.exists():
-        print(f"the checkpoint {ckpt} is of another config or its output cannot be reopened: starting afresh",
-              file=sys.stderr)
     try:
         sim.run(out=args.out, progress=progress, checkpoint_every=args.checkpoint_every, resume=args.resume)
         if sim.resumed_from_step is not None:
@@ -160,6 +184,23 @@ def _run(args):
     print(f"wall time: {wall:.2f} s ({sim.wall_time:.2f} s stepping), steps: {sim.steps}, "
           f"particle-steps/s: {rate:.3g}")
     return 0, sim, "completed", ""
+
+
+def _report_resume_point(sim, out) -> bool:
+    """Say which checkpoint --resume continues from (warning about any passed over) or why it
+    starts afresh; whether it resumes.  CheckpointUnusable when none of them can be read."""
+    start, notes = sim.choose_checkpoint(out)
+    for note in notes:
+        print(f"warning: {note}", file=sys.stderr)
+    if start is None:
+        return False
+    if not sim.can_resume(out):
+        print(f"the output of the checkpoint {start} cannot be reopened: starting afresh", file=sys.stderr)
+        return False
+    previous = " (the previous one)" if start == sim.previous_checkpoint_path(out) else ""
+    print(f"resuming from the checkpoint {start}{previous}, step {sim.checkpoint_meta(start).get('step')}",
+          file=sys.stderr)
+    return True
 
 
 def cmd_bench(args) -> int:
@@ -218,10 +259,13 @@ def build_parser() -> argparse.ArgumentParser:
                    help="override a config key, dotted path, value parsed as YAML (e.g. particles.spacing=0.02)")
     r.add_argument("--threads", type=int, metavar="N", help="OpenMP threads (default: OMP_NUM_THREADS or all cores)")
     r.add_argument("--checkpoint-every", type=int, default=0, metavar="N",
-                   help="write the full state to DIR/<name>.ckpt every N steps (atomically; 0: never)")
+                   help="write the full state to DIR/<name>.ckpt every N steps (atomically), keeping the one "
+                        "before as DIR/<name>.ckpt.prev (0: never)")
     r.add_argument("--resume", action="store_true",
-                   help="continue from DIR/<name>.ckpt when there is one (bitwise as an uninterrupted run), "
-                        "else start afresh")
+                   help="continue from DIR/<name>.ckpt when there is one (bitwise as an uninterrupted run; if it "
+                        "is corrupt, from DIR/<name>.ckpt.prev with a warning), else start afresh; if neither "
+                        "can be read, exit 1 naming them: to start afresh then, run without --resume (a run "
+                        "without --resume always starts from t = 0, replacing the output and checkpoints)")
     r.add_argument("--summary", metavar="JSON", help="write the outcome (status, message, exit code, wall time, "
                                                      "steps, particles) to this JSON file, also when the run fails")
     r.set_defaults(func=cmd_run)
