@@ -66,7 +66,7 @@ check-asan: setup $(SELFTEST)
 	OMP_NUM_THREADS=2 OMP_WAIT_POLICY=$${OMP_WAIT_POLICY:-PASSIVE} ASAN_OPTIONS=detect_leaks=$(ASAN_DETECT_LEAKS) \
 	    UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 ./$(SELFTEST)
 
-$(SELFTEST): $(CORE_SRC) $(CORE_HDR) core/tests/selftest.c
+$(SELFTEST): $(CORE_SRC) $(CORE_HDR) core/tests/selftest.c core/tests/check.h
 	@mkdir -p $(@D)
 	$(CC) $(ASAN_FLAGS) -Icore $(HDF5_CFLAGS) -o $@ core/tests/selftest.c $(CORE_SRC) $(HDF5_LIBS) $(HDF5_RPATH) -lm
 

@@ -39,20 +39,7 @@
 
 #define SELFTEST_PI 3.14159265358979323846
 
-static int n_pass, n_fail;
-
-static void check(int ok, int line, const char *fmt, ...)
-{
-    if (ok) { n_pass++; return; }
-    n_fail++;
-    va_list ap;
-    va_start(ap, fmt);
-    fprintf(stderr, "FAIL selftest.c:%d: ", line);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
-    va_end(ap);
-}
-#define CHECK(cond, ...) check((cond) != 0, __LINE__, __VA_ARGS__)
+#include "check.h"
 
 static double rel_err(double a, double b) { return fabs(a - b) / fmax(fabs(b), 1e-300); }
 

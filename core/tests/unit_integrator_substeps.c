@@ -31,20 +31,7 @@
 #include "../sim.h"
 #include "../integrator_substeps.h"
 
-static int n_pass, n_fail;
-
-static void check(int ok, int line, const char *fmt, ...)
-{
-    if (ok) { n_pass++; return; }
-    n_fail++;
-    va_list ap;
-    va_start(ap, fmt);
-    fprintf(stderr, "FAIL unit_integrator_substeps.c:%d: ", line);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
-    va_end(ap);
-}
-#define CHECK(cond, ...) check((cond) != 0, __LINE__, __VA_ARGS__)
+#include "check.h"
 
 static int close_rel(double a, double b, double tol) { return fabs(a - b) <= tol * fabs(b); }
 

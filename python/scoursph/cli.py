@@ -243,11 +243,18 @@ def cmd_bench(args) -> int:
     return 0
 
 
-def build_parser() -> argparse.ArgumentParser:
-    from . import __version__
+def _version() -> str:
+    """The installed distribution's version (pyproject.toml)."""
+    from importlib.metadata import PackageNotFoundError, version
+    try:
+        return version("scoursph")
+    except PackageNotFoundError:
+        return "unknown (not installed)"
 
+
+def build_parser() -> argparse.ArgumentParser:
     ap = argparse.ArgumentParser(prog="scoursph", description="SPH engine and study pipeline.")
-    ap.add_argument("--version", action="version", version=f"scoursph {__version__}")
+    ap.add_argument("--version", action="version", version=f"scoursph {_version()}")
     sub = ap.add_subparsers(dest="command", required=True)
 
     r = sub.add_parser("run", help="run one scene config, writing HDF5 + XDMF output",

@@ -21,20 +21,8 @@ _objects = None  # (object files, link flags) of this session's core build
 
 
 def _hdf5_flags():
-    """(include dirs, library dirs, library names) of HDF5."""
-    try:
-        from scoursph._build import _hdf5_flags as flags
-    except Exception:  # the package's builder needs cffi; pkg-config alone does the same
-        for pkg in ("hdf5", "hdf5-serial"):
-            try:
-                c = subprocess.run(["pkg-config", "--cflags", pkg], capture_output=True, text=True, check=True)
-                lb = subprocess.run(["pkg-config", "--libs", pkg], capture_output=True, text=True, check=True)
-            except (OSError, subprocess.CalledProcessError):
-                continue
-            words = shlex.split(c.stdout) + shlex.split(lb.stdout)
-            return ([w[2:] for w in words if w.startswith("-I")], [w[2:] for w in words if w.startswith("-L")],
-                    [w[2:] for w in words if w.startswith("-l")] or ["hdf5"])
-        return ["/usr/include/hdf5/serial"], ["/usr/lib/x86_64-linux-gnu/hdf5/serial"], ["hdf5"]
+    """(include dirs, library dirs, library names) of HDF5, as the package's build finds them."""
+    from scoursph._build import _hdf5_flags as flags
     return flags()
 
 
