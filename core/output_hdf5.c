@@ -362,6 +362,10 @@ static int output_new(struct sim *s, const char *fn, const char *path, const cha
     if (s->out) return sim_error(s, SPH_ESTATE, "%s: an output is already open", fn);
     if (!path || strlen(path) == 0 || strlen(path) > 1000)
         return sim_error(s, SPH_EINVAL, "%s: output path is empty or longer than 1000 characters", fn);
+    /* no HDF5 clean-up at process exit: a file whose close failed (a full disk) stays open in
+     * the library, and flushing it again at exit crashes; the run has reported its error and
+     * keeps what it wrote (a no-op once the library is initialised) */
+    H5dont_atexit();
     H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
     struct sph_output *o = calloc(1, sizeof *o);
     if (!o) return sim_error(s, SPH_ENOMEM, "%s: out of memory", fn);

@@ -250,13 +250,13 @@ def test_no_traceback_reaches_the_terminal(tmp_path, argv, key):
 @pytest.mark.skipif(shutil.which("strace") is None, reason="needs strace (its fault injection fills the disk)")
 def test_full_disk_reports_the_os_error(tmp_path):
     """A full disk (every pwrite64 after the first few fails with ENOSPC, by strace) stops the
-    run with the OS's reason in the message."""
+    run with the OS's reason in the message and exit 1 (an I/O error; no crash at exit)."""
     r = subprocess.run(["strace", "-f", "-o", "/dev/null", "-e", "trace=pwrite64",
                         "-e", "inject=pwrite64:error=ENOSPC:when=3+", sys.executable, "-m", "scoursph", "run",
                         str(DAM_BREAK_YAML), "--out", str(tmp_path), "--threads", "1", "--set",
                         "particles.spacing=0.04", "time.end=0.05", "output.interval=0.01"],
                        capture_output=True, text=True, timeout=120, stdin=subprocess.DEVNULL)
-    assert r.returncode != 0, r.stderr
+    assert r.returncode == 1, r.stderr
     assert "No space left on device" in r.stderr and "Traceback" not in r.stderr, r.stderr
 
 
