@@ -233,22 +233,35 @@ static void recount(struct sim *s)
     }
 }
 
-static int read_body(struct sim *s, struct ckpt_io *io, const char *path, char *meta, long meta_cap)
+/* The header (magic, version, byte-order mark, particle count n, meta length ml): NULL when it
+ * is sound, else what is wrong with it. */
+static const char *get_header(struct ckpt_io *io, int64_t *n, uint32_t *ml)
 {
-    const char *fn = "sph_checkpoint_read";
     char magic[8];
-    uint32_t version = 0, bom = 0, ml = 0;
-    int64_t n = 0;
+    uint32_t version = 0, bom = 0;
     get(io, magic, 8);
     get(io, &version, sizeof version);
     get(io, &bom, sizeof bom);
-    if (io->bad || memcmp(magic, CKPT_MAGIC, 8) || version != CKPT_VERSION || bom != CKPT_BOM)
-        return sim_error(s, SPH_EINVAL, "%s: '%s' is not a version-%u checkpoint of this machine", fn, path,
-                         CKPT_VERSION);
-    get(io, &n, sizeof n);
-    get(io, &ml, sizeof ml);
-    if (io->bad || n <= 0 || n > 1000000000LL || (long)ml >= meta_cap)
-        return sim_error(s, SPH_EINVAL, "%s: '%s': bad header (n = %lld, meta %u bytes)", fn, path, (long long)n, ml);
+    if (io->bad) return "is truncated (shorter than its header)";
+    if (memcmp(magic, CKPT_MAGIC, 8)) return "is not a checkpoint (its first bytes are not " CKPT_MAGIC ")";
+    if (version != CKPT_VERSION || bom != CKPT_BOM) return "was written by another engine version or machine";
+    get(io, n, sizeof *n);
+    get(io, ml, sizeof *ml);
+    if (io->bad) return "is truncated (shorter than its header)";
+    if (*n <= 0 || *n > 1000000000LL || *ml > (1u << 20)) return "is corrupt (a bad header)";
+    return NULL;
+}
+
+static int read_body(struct sim *s, struct ckpt_io *io, const char *path, char *meta, long meta_cap)
+{
+    const char *fn = "sph_checkpoint_read";
+    uint32_t ml = 0;
+    int64_t n = 0;
+    const char *why = get_header(io, &n, &ml);
+    if (why) return sim_error(s, SPH_EINVAL, "%s: '%s' %s", fn, path, why);
+    if ((long)ml >= meta_cap)
+        return sim_error(s, SPH_EINVAL, "%s: '%s': its meta string of %u bytes is longer than %ld", fn, path, ml,
+                         meta_cap - 1);
     get(io, meta, ml);
     meta[ml] = '\0';
     int rc = sim_reserve(s, (long)n);
@@ -276,19 +289,10 @@ static void skip(struct ckpt_io *io, uint64_t n)
 /* The structure and the hash of a whole checkpoint file; NULL if sound, else what is wrong. */
 static const char *verify_body(struct ckpt_io *io)
 {
-    char magic[8];
-    uint32_t version = 0, bom = 0, ml = 0;
+    uint32_t ml = 0;
     int64_t n = 0;
-    get(io, magic, 8);
-    get(io, &version, sizeof version);
-    get(io, &bom, sizeof bom);
-    if (io->bad) return "is truncated (shorter than its header)";
-    if (memcmp(magic, CKPT_MAGIC, 8)) return "is not a checkpoint (its first bytes are not " CKPT_MAGIC ")";
-    if (version != CKPT_VERSION || bom != CKPT_BOM) return "was written by another engine version or machine";
-    get(io, &n, sizeof n);
-    get(io, &ml, sizeof ml);
-    if (io->bad) return "is truncated (shorter than its header)";
-    if (n <= 0 || n > 1000000000LL || ml > (1u << 20)) return "is corrupt (a bad header)";
+    const char *why = get_header(io, &n, &ml);
+    if (why) return why;
     skip(io, ml);
     for (int part = 0; part < 2 && !io->bad; part++) { /* the scalar records, then the arrays */
         uint32_t m = 0;
