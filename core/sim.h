@@ -82,7 +82,8 @@ struct sim {
     double *gamma_max;                  /* max shear strain sqrt((exx-eyy)^2 + (2 exy)^2) [1] */
     /* multi-rate stepping (allocated only with sim_multirate; integrator_substeps.c) */
     double *afx, *afy;       /* soil: acceleration of its own forces (soil_sph_rates) [m s-2] */
-    double *kax, *kay;       /* acceleration of the outer kicks: water a, soil a - af [m s-2] */
+    double *kax, *kay;       /* water: a of the outer kicks; soil: the reference force fbar from the outer kick to
+                              * the step's end, then a - af + fbar, the second outer kick's [m s-2] */
     /* rigid bodies (allocated only with par.n_bodies > 0; rigid_body.c) */
     struct rigid_body *bodies;          /* par.n_bodies bodies: velocity, width, displacement */
     int *body;                          /* per particle: body 1..n_bodies of a wall particle, 0 none */
