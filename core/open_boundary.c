@@ -12,8 +12,11 @@
  *             at the level z_s(t) (a table, linear in t, constant beyond its ends), so the water
  *             at the interface feels the hydrostatic pressure of that level;
  *   velocity  zero, or (extrapolated) the mean normal velocity u_n of the water within one
- *             kernel support in front of the interface, per row of height dx, along n; the
- *             vertical velocity is zero.  Zero makes the band a pressure boundary that holds
+ *             smoothing length h in front of the interface (its first layer), per row of
+ *             height dx, along n; the vertical velocity is zero.  The first layer is the water
+ *             the band must keep pace with: a mean over a whole kernel support lets the band's
+ *             front run ahead of it in outflow, and the pressure deficit of the gap draws the
+ *             water on, a through-flow that grows between two bands at one level.  Zero makes the band a pressure boundary that holds
  *             the level where no water passes it; extrapolated lets water through both ways
  *             (inflow when the domain is below z_s, outflow above) at the speed it has there;
  *   rates     none (ax = ay = drho = XSPH = 0 after every evaluation), so the kicks keep that
@@ -255,7 +258,7 @@ static int work_init(struct sim *s)
 static void classify(struct sim *s, const double *z, char *gone, long *n_gone)
 {
     const int nb = s->par.n_open_boundaries;
-    const double dx = s->par.dx, reach = s->support;
+    const double dx = s->par.dx, reach = s->par.h; /* the first layer of water in front */
     for (int k = 0; k < nb; k++) {
         struct open_boundary_work *w = &s->open_work[k];
         memset(w->un_sum, 0, (size_t)w->rows * sizeof *w->un_sum);

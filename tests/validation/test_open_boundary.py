@@ -12,9 +12,14 @@ level and carry p = rho0 g (z_s - y) for 10 s (the issue's test (a)):
 Both buffer velocities (zero, extrapolated) at dx = 0.02 m (10 particles deep); the zero band
 also at dx = 0.01 m, with the observed order of the pressure error.
 
-The bookkeeping: water 2 dx below the bands' level flows in from both ends; the fluid mass
-equals the start's plus the bands' mass in minus their mass out to round-off, the level rises,
-the run is bitwise the same on 1 and 2 threads and resumed from a checkpoint.
+Water passing the bands (extrapolated velocity, dx = 0.02 m):
+* 2 dx below the bands' level it flows in from both ends, the middle gauge rising by more than
+  1 dx in 2 s, and the fluid mass equals the start's plus the bands' mass in minus their mass out
+  to round-off (the last few tenths of dx close slowly: docs/validation.md);
+* a through-flow of 0.05 m/s between the two bands at one level has no head to drive it and must
+  die out, as between two reservoirs at one level: the mean velocity of the water falls below
+  0.005 m/s by t = 5 s (a band that let the flow run on, or fed it, fails this);
+* the run is bitwise the same on 1 and 2 threads and resumed from a checkpoint.
 """
 import numpy as np
 import pytest
@@ -71,6 +76,11 @@ def filling(threads=2):
     return scoursph.Simulation(cfg, threads=threads)
 
 
+def mean_water_velocity(sim):
+    water = (sim.type == 0) & (sim.field("open_boundary") == 0)
+    return float(sim.field("vx")[water].mean())
+
+
 def fluid_state(sim):
     return {k: sim.field(k).copy() for k in ("x", "y", "vx", "vy", "rho", "mass", "type", "id", "open_boundary")}
 
@@ -86,6 +96,18 @@ def test_mass_in_and_out_balance_while_the_bands_fill_the_tank():
     assert m == pytest.approx(m0 + sum(v["mass_in"] - v["mass_out"] for v in st.values()), rel=1e-12)
     assert all(v["inserted"] > 0 for v in st.values()), st
     assert sim.gauge_levels()["middle"] > level0 + 0.02, "the bands let water in to their level"
+
+
+def test_a_through_flow_between_two_bands_at_one_level_dies_out():
+    cfg = tank(0.02, "extrapolated")
+    cfg["blocks"][0]["velocity"] = [-0.05, 0.0]
+    sim = scoursph.Simulation(cfg)
+    u = []
+    for t in (1.0, 2.0, 3.0, 4.0, 5.0):
+        sim.advance_to(t)
+        u.append(mean_water_velocity(sim))
+    assert abs(u[-1]) < 0.005, u
+    assert sim.open_boundary_state()["left"]["removed"] > 0, "the water left through the band it ran to"
 
 
 def test_filling_is_bitwise_the_same_on_one_and_two_threads_and_after_a_checkpoint(tmp_path):

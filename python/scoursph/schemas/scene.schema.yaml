@@ -349,7 +349,7 @@ properties:
           default: extrapolated
           description: >
             velocity of the buffer: zero (a pressure boundary that holds a level no water passes)
-            or extrapolated (the mean normal velocity of the water within one kernel support in
+            or extrapolated (the mean normal velocity of the water within one smoothing length h in
             front of the interface, per row of height dx, so water passes both ways) [-]
   walls:
     type: object
