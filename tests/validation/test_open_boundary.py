@@ -20,6 +20,13 @@ Water passing the bands (extrapolated velocity, dx = 0.02 m):
   die out, as between two reservoirs at one level: the mean velocity of the water falls below
   0.005 m/s by t = 5 s (a band that let the flow run on, or fed it, fails this);
 * the run is bitwise the same on 1 and 2 threads and resumed from a checkpoint.
+
+Darcy's law through the bands (the issue's test (b), config/validation/open_boundary_darcy.yaml):
+a channel between a band holding 0.25 m and one holding 0.15 m, joined only through a confined
+saturated soil block (k = 1 cm/s, dx = 0.01 m).  k = q / i, with q the Darcy flux at the block's
+middle section and i the gradient between two probes in the soil (the measurement of the falling-
+head permeameter, tests/validation/test_seepage.py), averaged over t = 1..2 s, within 3 % of the
+input k, as the permeameter's; both levels held within 0.1 dx.
 """
 import numpy as np
 import pytest
@@ -27,6 +34,7 @@ import yaml
 
 import scoursph
 from scoursph.errors import ConfigError
+from scoursph.measure.seepage import darcy_flux, gradient_between
 
 from .reference import CONFIG, report_order
 
@@ -153,3 +161,22 @@ def test_bad_open_boundary_is_a_config_error_naming_the_key(change, key):
     change(cfg)
     with pytest.raises(ConfigError, match=key):
         scoursph.Simulation(cfg)
+
+
+def test_darcy_flow_between_two_bands_through_a_porous_block():
+    sim = scoursph.Simulation(CONFIG / "validation" / "open_boundary_darcy.yaml")
+    h, dx, k0 = sim.params["h"], sim.params["dx"], sim.params["seepage_k"]
+    at = {q["name"]: tuple(q["at"]) for q in sim.config["probes"]}
+    soil = next(b for b in sim.config["blocks"] if b["name"] == "soil")
+    x_mid = 0.5 * (soil["lo"][0] + soil["hi"][0])
+    ks = []
+    for t in np.arange(1.0, 2.001, 0.25):
+        sim.advance_to(t)
+        q = darcy_flux(sim.x, sim.field("vx"), sim.type, x_mid, h, (soil["lo"][1], soil["hi"][1]), sim.y)
+        i = gradient_between(sim.x, sim.y, sim.p, sim.type, at["up"], at["down"], h)
+        ks.append(q / i / k0)
+    assert np.mean(ks) == pytest.approx(1.0, abs=0.03), ks
+    levels = sim.gauge_levels()
+    assert abs(levels["upstream"] - 0.25) < 0.1 * dx and abs(levels["downstream"] - 0.15) < 0.1 * dx, levels
+    st = sim.open_boundary_state()
+    assert st["upstream"]["inserted"] > 0 and st["downstream"]["removed"] > 0, st
