@@ -137,6 +137,17 @@ double sph_dt_limit(struct sim *s)
     return stability_limit(s, s->max_accel, lim);
 }
 
+int sph_dt_limits(struct sim *s, double *out4)
+{
+    if (!out4) return sim_error(s, SPH_EINVAL, "sph_dt_limits: out4 is NULL");
+    if (!s->prepared) return sim_error(s, SPH_ESTATE, "sph_dt_limits: call sph_prepare first");
+    double lim[4];
+    stability_limit(s, s->max_accel, lim);
+    /* cfl x each: a positive factor keeps the order, so the minimum is stability_limit's bitwise */
+    for (int k = 0; k < 4; k++) out4[k] = s->par.cfl * lim[k];
+    return 0;
+}
+
 /* Physically sort the real particles by cell, for cache locality. */
 static int reorder(struct sim *s)
 {

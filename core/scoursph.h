@@ -99,6 +99,12 @@ int sph_prepare(struct sim *s);
 
 /* Stability limit of the time step at the current state [s]. */
 double sph_dt_limit(struct sim *s);
+/* The four conditions behind sph_dt_limit, each the step it alone would allow (cfl included)
+ * [s]: out4 = {sound cfl 0.25 h/c0, force cfl 0.25 sqrt(h/|a|max), viscous cfl 0.125 h^2/nu,
+ * elastic cfl 0.25 h/c_p (or the soil AV viscous limit; x soil_substeps in multi-rate
+ * stepping)}, INFINITY where a condition does not apply; sph_dt_limit is their minimum, bit for
+ * bit.  After sph_prepare (SPH_ESTATE before it). */
+int sph_dt_limits(struct sim *s, double *out4);
 
 int sph_step(struct sim *s, long nsteps);
 /* Step until time reaches t_target (the last step is shortened to land on it) or

@@ -1,4 +1,5 @@
-"""Command line: ``scoursph run CONFIG`` and ``scoursph bench`` (also ``python -m scoursph``).
+"""Command line: ``scoursph run CONFIG``, ``scoursph check CONFIG`` and ``scoursph bench`` (also
+``python -m scoursph``).
 
 Exit codes: 0 done; 1 engine or I/O error, or the output directory is in use by another run
 (the config is fine: the same command succeeds once that run has ended); 2 config error; 3 the
@@ -8,6 +9,7 @@ interrupted.
 from __future__ import annotations
 
 import argparse
+import math
 import sys
 import time
 from pathlib import Path
@@ -203,6 +205,84 @@ def _report_resume_point(sim, out) -> bool:
     return True
 
 
+def _json_safe(x):
+    """``x`` with every non-finite float as None (JSON has no inf: a condition that does not apply)."""
+    if isinstance(x, dict):
+        return {k: _json_safe(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_json_safe(v) for v in x]
+    if isinstance(x, float) and not math.isfinite(x):
+        return None
+    return x
+
+
+def _seconds(s: float | None) -> str:
+    """A duration: 9.4 s under two minutes, else h:mm:ss or m:ss."""
+    if s is None:
+        return "--"
+    return f"{s:.2g} s" if s < 10 else f"{s:.0f} s" if s < 120 else _clock(s)
+
+
+def _time_step_line(ts: dict) -> str:
+    """The time step, the condition that binds (its formula) and the other conditions' steps."""
+    from .engine.preflight import DT_FORMULAS
+
+    def formula(k):   # multi-rate: the soil's limit binds its substep, so the water step allows that many
+        more = k == "elastic" and ts["soil_substeps"] > 1
+        return DT_FORMULAS[k] + (f" x {ts['soil_substeps']} soil substeps" if more else "")
+    others = ", ".join(f"{k} {v:.3g} s" if math.isfinite(v) else f"{k} -"
+                       for k, v in ts["limits"].items() if k != ts["limited_by"])
+    limit = f"limited by {ts['limited_by']} (cfl {ts['cfl']:g} x {formula(ts['limited_by'])}); {others}"
+    if ts["fixed"]:
+        return f"{ts['dt']:.4g} s fixed (time.dt); stability limit {ts['dt_limit']:.4g} s, {limit}"
+    return f"{ts['dt']:.4g} s, {limit}"
+
+
+def format_check(report: dict) -> str:
+    """The lines ``scoursph check`` prints for a preflight report (engine/preflight.py)."""
+    from .scene.config import human
+
+    burst, mem, out, n = report["wall"]["burst"], report["memory"], report["output"], report["particles"]["total"]
+    kinds = ", ".join(f"{k.replace('_', ' ')} {v}" for k, v in report["particles"]["by_kind"].items())
+    threads = f"{report['threads']} thread" + ("s" if report["threads"] != 1 else "")
+    return "\n".join([
+        f"{report['name']}: config valid, scene built (not run), {threads}",
+        f"particles  {n}: {kinds}",
+        f"time step  {_time_step_line(report['time_step'])}",
+        f"steps      {report['steps']} to time.end = {report['end']:g} s (estimate: at the initial time step)",
+        f"wall time  ~{_seconds(report['wall']['estimate_s'])} stepping on this machine, {threads} (estimate from "
+        f"a timed burst of {burst['steps']} steps: {burst['particle_steps_per_s']:.3g} particle-steps/s)",
+        f"memory     ~{human(mem['estimate_bytes'], 'B')} (estimate: {mem['bytes_per_particle']} B per particle; "
+        f"limit {human(mem['limit_particles'])} particles, limits.max_particles); peak of this check "
+        f"{human(mem['peak_rss_bytes'], 'B')}",
+        f"output     {out['path']}: {out['frames']} frames x {human(out['bytes_per_frame'], 'B')} = "
+        f"{human(out['bytes'], 'B')} (estimate: {n} particles, fields {' '.join(out['fields'])})",
+    ])
+
+
+def cmd_check(args) -> int:
+    """Validate a config, build its scene and report what its run will take (engine/preflight.py).
+    A config error propagates to main, which prints it and exits 2, as for run."""
+    from .engine.preflight import preflight
+    from .engine.simulation import Simulation
+
+    sim = Simulation(args.config, overrides=args.set or (), threads=args.threads)
+    try:
+        report = preflight(sim)
+    except SimulationUnstable as e:
+        print(f"simulation unstable within the timed burst: {e}", file=sys.stderr)
+        return 3
+    except ScourSphError as e:
+        print(f"error: {e}", file=sys.stderr)
+        return 1
+    if args.json:
+        import json
+        print(json.dumps(_json_safe(dict(report, config=str(args.config))), indent=1))
+    else:
+        print(format_check(report))
+    return 0
+
+
 def cmd_bench(args) -> int:
     from .bench import common, dam_break
     from .engine.simulation import check_threads
@@ -276,6 +356,17 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--summary", metavar="JSON", help="write the outcome (status, message, exit code, wall time, "
                                                      "steps, particles) to this JSON file, also when the run fails")
     r.set_defaults(func=cmd_run)
+
+    c = sub.add_parser("check", help="validate a config and report what its run will take, without running it",
+                       description="Validate a scene config and build its scene (no output written), then print "
+                                   "the particles per kind, the time step and the condition that limits it, the "
+                                   "steps to time.end, the wall time on this machine (estimated from a timed "
+                                   "burst of 20 steps), the memory and the output size (estimates).")
+    c.add_argument("config", metavar="CONFIG", help="scene YAML or scour case config")
+    c.add_argument("--set", metavar="KEY=VALUE", nargs="+", action="extend", help="override a config key, as for run")
+    c.add_argument("--threads", type=int, metavar="N", help="OpenMP threads of the timed burst (as for run)")
+    c.add_argument("--json", action="store_true", help="print the report as JSON (infinite limits as null)")
+    c.set_defaults(func=cmd_check)
 
     b = sub.add_parser("bench", help="dam-break speed and accuracy benchmark",
                        description="Dam break (config/dam_break.yaml) at several resolutions, output off: "

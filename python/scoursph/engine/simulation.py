@@ -25,6 +25,7 @@ F64_FIELDS = ("x", "y", "vx", "vy", "rho", "p", "mass", "ax", "ay", "drho", "wal
               "porosity")  # only with soil and water (seepage)
 SOIL_OUTPUT = ["sxx", "syy", "szz", "sxy", "gamma_max"]
 I32_FIELDS = ("type", "id", "body", "open_boundary")  # body only with rigid bodies, open_boundary with open boundaries
+DT_CONDITIONS = ("sound", "force", "viscous", "elastic")  # the order of sph_dt_limits
 SPH_EINVAL, SPH_EUNSTABLE, SPH_EIO = lib.SPH_EINVAL, lib.SPH_EUNSTABLE, lib.SPH_EIO
 # the errno values an engine I/O error passes on: the OS's reason a write failed (a stale
 # errno of another kind, left by an earlier call that succeeded, would mislead)
@@ -227,6 +228,29 @@ class Simulation:
     @property
     def dt_limit(self) -> float:
         return float(lib.sph_dt_limit(self._sim))
+
+    @property
+    def dt_limits(self) -> dict:
+        """The conditions behind :attr:`dt_limit`, {sound, force, viscous, elastic: the step each
+        alone allows [s], cfl included; inf where it does not apply} (sph_dt_limits): dt_limit is
+        their minimum, bit for bit, so the smallest names the condition that binds."""
+        out = ffi.new("double[4]")
+        self._check(lib.sph_dt_limits(self._sim, out))
+        return dict(zip(DT_CONDITIONS, map(float, out)))
+
+    @property
+    def dt(self) -> float:
+        """The time step the engine takes next [s]: time.dt when the config fixes it, else
+        :attr:`dt_limit` (advance_to shortens the last step before its target time)."""
+        return self.params["dt_fixed"] or self.dt_limit
+
+    def output_fields(self) -> list[str]:
+        """The per-particle fields a frame of run() writes besides x, y, type and id (always
+        written): output.fields, else velocity, density, pressure and this scene's soil stress
+        and porosity."""
+        default = (["vx", "vy", "rho", "p"] + (SOIL_OUTPUT if self.params["soil"] else [])
+                   + (["porosity"] if self.params["seepage"] else []))
+        return list(self.config.get("output", {}).get("fields", default))
 
     def flow_state(self) -> dict:
         """{name: {"count": particles inserted (emitter) or removed (outflow) so far, "flux":
@@ -520,9 +544,7 @@ class Simulation:
             path = self.output_path(out)
             ckpt = self.checkpoint_path(out)
             path.parent.mkdir(parents=True, exist_ok=True)
-            default = (["vx", "vy", "rho", "p"] + (SOIL_OUTPUT if self.params["soil"] else [])
-                       + (["porosity"] if self.params["seepage"] else []))
-            fields = " ".join(self.config.get("output", {}).get("fields", default))
+            fields = " ".join(self.output_fields())
             k = self._open_output(path, fields, resume)
         self._record_bodies()
         every = int(checkpoint_every) if write else 0
