@@ -11,14 +11,19 @@
  *   density   rho = rho0 (1 + rho0 g (z_s - y) / B)^(1/gamma), the same Tait equation of state
  *             at the level z_s(t) (a table, linear in t, constant beyond its ends), so the water
  *             at the interface feels the hydrostatic pressure of that level;
- *   velocity  zero, or (extrapolated) the mean normal velocity u_n of the water within one
+ *   velocity  zero; or (extrapolated) the mean normal velocity u_n of the water within one
  *             smoothing length h in front of the interface (its first layer), per row of
- *             height dx, along n; the vertical velocity is zero.  The first layer is the water
- *             the band must keep pace with: a mean over a whole kernel support lets the band's
- *             front run ahead of it in outflow, and the pressure deficit of the gap draws the
- *             water on, a through-flow that grows between two bands at one level.  Zero makes the band a pressure boundary that holds
- *             the level where no water passes it; extrapolated lets water through both ways
- *             (inflow when the domain is below z_s, outflow above) at the speed it has there;
+ *             height dx, along n; or (outflow) the first layer's u_n averaged over the band's
+ *             whole depth where it points out of the domain, zero where it points in; the
+ *             vertical velocity is zero.  Zero makes the band a pressure boundary that holds a
+ *             level no water passes; extrapolated lets water through both ways at the speed it
+ *             has there (a reservoir: inflow when the domain is below z_s, outflow above);
+ *             outflow lets it out only, at the mean speed it arrives with (a tail-water outlet:
+ *             a wave receding from it draws no water back in, and a row whose first particle
+ *             turns for a moment does not stall).  The first layer is the water the band must
+ *             keep pace with: a mean over a whole kernel support lets the band's front run
+ *             ahead of it in outflow, and the pressure deficit of the gap draws the water on, a
+ *             through-flow that grows between two bands at one level;
  *   rates     none (ax = ay = drho = XSPH = 0 after every evaluation), so the kicks keep that
  *             state and the drift moves buffer particles at the band's velocity only.
  * After each drift (open_boundary_step; one serial pass in storage order, so the result does
@@ -49,6 +54,7 @@ struct open_boundary_work {
     double *un_sum;       /* per row: sum of the normal velocity of the water in front */
     long *un_cnt;         /* per row: its particles */
     double *dmin, *dmax;  /* per row: depth of its shallowest and deepest buffer particle */
+    double u_n;           /* the first layer's normal velocity averaged over all rows (outflow) */
 };
 
 int open_boundary_configure(struct sim *s)
@@ -111,9 +117,9 @@ int sph_open_boundary_set(struct sim *s, int k, const char *name, double positio
         return sim_error(s, SPH_EINVAL, "%s: open boundary %s: thickness %g m must be a whole number of spacings "
                          "dx = %g m and at least one kernel support 2h = %g m", fn, ob->name, thickness, dx,
                          s->support);
-    if (velocity != SPH_OPEN_ZERO && velocity != SPH_OPEN_EXTRAPOLATED)
-        return sim_error(s, SPH_EINVAL, "%s: open boundary %s: velocity mode %d is not zero (0) or extrapolated (1)",
-                         fn, ob->name, velocity);
+    if (velocity != SPH_OPEN_ZERO && velocity != SPH_OPEN_EXTRAPOLATED && velocity != SPH_OPEN_OUTFLOW)
+        return sim_error(s, SPH_EINVAL, "%s: open boundary %s: velocity mode %d is not zero (0), extrapolated (1) "
+                         "or outflow (2)", fn, ob->name, velocity);
     if (!(mass_per_rho > 0.0) || !isfinite(mass_per_rho))
         return sim_error(s, SPH_EINVAL, "%s: open boundary %s: mass_per_rho %g must be > 0", fn, ob->name,
                          mass_per_rho);
@@ -297,7 +303,7 @@ static void classify(struct sim *s, const double *z, char *gone, long *n_gone)
         for (int b = 0; b < nb; b++) { /* water in front of an interface: its normal velocity */
             const struct open_boundary *ob = &s->open[b];
             const double front = (s->x[i] - ob->position) * ob->nx;
-            if (ob->velocity != SPH_OPEN_EXTRAPOLATED || front > reach) continue;
+            if (ob->velocity == SPH_OPEN_ZERO || front > reach) continue;
             const int r = row_of(s, ob, &s->open_work[b], s->y[i]);
             if (r < 0) continue;
             s->open_work[b].un_sum[r] += s->vxh[i] * ob->nx;
@@ -305,6 +311,16 @@ static void classify(struct sim *s, const double *z, char *gone, long *n_gone)
         }
     }
     *n_gone = removed;
+    for (int k = 0; k < nb; k++) { /* an outlet's velocity, the same in every row */
+        struct open_boundary_work *w = &s->open_work[k];
+        double sum = 0.0;
+        long cnt = 0;
+        for (int r = 0; r < w->rows; r++) {
+            sum += w->un_sum[r];
+            cnt += w->un_cnt[r];
+        }
+        w->u_n = cnt > 0 ? sum / (double)cnt : 0.0;
+    }
 }
 
 /* Drop the particles marked in gone[0, n_old) (storage order kept; inserted ones follow). */
@@ -362,8 +378,9 @@ static void impose(struct sim *s, const double *z)
         if (k < 0) continue;
         const struct open_boundary *ob = &s->open[k];
         const struct open_boundary_work *w = &s->open_work[k];
-        double u = 0.0;
-        if (ob->velocity == SPH_OPEN_EXTRAPOLATED) {
+        double u = 0.0; /* along x */
+        if (ob->velocity == SPH_OPEN_OUTFLOW) u = fmin(w->u_n, 0.0) * ob->nx; /* the depth mean, out only */
+        else if (ob->velocity == SPH_OPEN_EXTRAPOLATED) {
             const int r = row_of(s, ob, w, s->y[i]);
             if (r >= 0 && w->un_cnt[r] > 0) u = w->un_sum[r] / (double)w->un_cnt[r] * ob->nx;
         }

@@ -216,7 +216,8 @@ int sph_outflow_state(const struct sim *s, int k, struct sph_flow_state *out);
  * before sph_prepare. */
 enum sph_open_velocity {
     SPH_OPEN_ZERO = 0,          /* buffer at rest: holds a level that no water passes */
-    SPH_OPEN_EXTRAPOLATED = 1   /* buffer at the normal velocity of the water in front of it */
+    SPH_OPEN_EXTRAPOLATED = 1,  /* buffer at the normal velocity of the water in front of it */
+    SPH_OPEN_OUTFLOW = 2        /* that velocity where it points out of the domain, else zero: an outlet */
 };
 struct sph_open_boundary_state {
     long inserted, removed;     /* particles the band made and took so far */

@@ -337,10 +337,16 @@ def scour_solids(bw: Breakwater, lv: Levels) -> list[dict]:
     return blocks
 
 
-def scour_water(spec: Mapping, bw: Breakwater, lv: Levels, box: Box) -> tuple[list, list, list]:
-    """(water blocks, emitters, outflows) of a case.
+def scour_water(spec: Mapping, bw: Breakwater, lv: Levels, box: Box) -> tuple[list, list, list, list]:
+    """(water blocks, emitters, outflows, open boundaries) of a case.
 
-    The seaside reservoir over the seaside slope and berm up to the caisson is fed by an emitter
+    With ``reservoirs: open`` the seaside water over the seaside slope and berm and the landside
+    water over the shoulder and the landside slope reach the domain's ends, where an open boundary
+    (a hydrostatic buffer band one kernel support thick, scene.open_boundaries) holds each level
+    on its lattice line: the seaside band's buffer velocity extrapolated (the seepage enters
+    through it), the landside band's an outlet's (the overtopping leaves through it, and the
+    waves the jet raises in the basin do not draw water back in).  With ``reservoirs: particles`` the seaside reservoir over the
+    seaside slope and berm up to the caisson is fed by an emitter
     near the far end and spills over a weir outflow whose crest is the seaside level; the
     landside basin over the shoulder (or the layer) and the landside slope spills over a weir
     outflow at the far end whose crest is the landside level (each level sits above its crest
@@ -350,7 +356,9 @@ def scour_water(spec: Mapping, bw: Breakwater, lv: Levels, box: Box) -> tuple[li
     seepage_time (overflow_flux = 0: no jet)."""
     H, dx, x_end, top = bw.mound_height, box.dx, box.x_end, box.top
     sea, land = lv.sea, lv.land
-    _check_weir_fits(spec, bw, dx)
+    open_ends = spec["reservoirs"] == "open"
+    if not open_ends:
+        _check_weir_fits(spec, bw, dx)
     blocks = [dict(name="sea", material="water", shape="polygon", hydrostatic=True,
                    vertices=[[0.0, 0.0], [bw.x_toe, 0.0], [bw.crest_lo, H], [bw.x_caisson_sea, H],
                              [bw.x_caisson_sea, sea], [0.0, sea]])]
@@ -375,6 +383,8 @@ def scour_water(spec: Mapping, bw: Breakwater, lv: Levels, box: Box) -> tuple[li
                               f"({H + bw.caisson_height - H} m above the shoulder)")
         emitters.append(dict(name="overflow", position=[bw.x_caisson_land + dx, jet_y], velocity=[v_c, 0.0],
                              flux=q, start=float(spec["seepage_time"])))
+    if open_ends:
+        return blocks, emitters, [], _open_ends(spec, lv, box)
     emitters.append(dict(name="sea_feed", position=[2 * dx, sea + 0.03], velocity=[0.0, -0.3],
                          flux=float(spec["reservoir_feed"])))
     # the landside outflow box passes the overflow q with the level about 0.75 y_c above its
@@ -391,7 +401,18 @@ def scour_water(spec: Mapping, bw: Breakwater, lv: Levels, box: Box) -> tuple[li
     if q > 0:
         outflows.append(dict(name="land_weir_overflow", lo=[x_end - 6 * dx, lv.land_nominal - y_c], hi=[x_end, top],
                              start=float(spec["seepage_time"])))
-    return blocks, emitters, outflows
+    return blocks, emitters, outflows, []
+
+
+def _open_ends(spec: Mapping, lv: Levels, box: Box) -> list:
+    """The open boundaries of ``reservoirs: open``: a band of ceil(2h / dx) columns at each end
+    of the domain, above its floor, holding the seaside level (extrapolated velocity) and the
+    landside level (an outlet)."""
+    dx = box.dx
+    band = math.ceil(2.0 * float(spec["h_factor"]) - 1e-9) * dx
+    return [dict(name="sea", position=band, normal=[1, 0], bottom=0.0, level=lv.sea, velocity="extrapolated"),
+            dict(name="land", position=box.x_end - band, normal=[-1, 0], bottom=0.0, level=lv.land,
+                 velocity="outflow")]
 
 
 def _check_weir_fits(spec: Mapping, bw: Breakwater, dx: float) -> None:
@@ -432,7 +453,7 @@ def scour_scene(case: Mapping) -> dict:
     bw = scour_breakwater(spec)
     lv = scour_levels(spec, bw)
     box = scour_box(spec, bw)
-    water, emitters, outflows = scour_water(spec, bw, lv, box)
+    water, emitters, outflows, open_ends = scour_water(spec, bw, lv, box)
     probes, gauges = scour_instruments(bw, lv, box)
     surface_land = bw.layer()
     name = spec["name"]
@@ -457,9 +478,12 @@ def scour_scene(case: Mapping) -> dict:
         blocks=scour_solids(bw, lv) + water,
         emitters=emitters,
         outflows=outflows,
+        **({"open_boundaries": open_ends} if open_ends else {}),
         probes=probes,
         gauges=gauges,
-        walls=dict(left=dict(type="free_slip"), right=dict(type="free_slip"), bottom=dict(type="no_slip"),
+        # open ends: the bands take the water out past the domain's sides, which must not reflect it
+        walls=dict(left=dict(type="open" if open_ends else "free_slip"),
+                   right=dict(type="open" if open_ends else "free_slip"), bottom=dict(type="no_slip"),
                    top=dict(type="open")),
         time=dict(end=float(spec["seepage_time"]) + float(spec["overflow_time"]),
                   soil_substeps=int(spec["soil_substeps"])),

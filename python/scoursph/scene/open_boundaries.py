@@ -6,8 +6,9 @@ Each entry becomes the engine's set-up: the interface x = ``position`` and the f
 scene's lattice), the normal into the domain (+x or -x), the band's thickness in kernel
 supports 2h rounded up to whole spacings, the level z_s [m] as a constant or a table z(t)
 (linear in t, constant beyond its ends), and the buffer's velocity: ``zero`` (a pressure
-boundary that holds a level no water passes) or ``extrapolated`` (the normal velocity of the
-water in front of the interface, so water passes both ways).  New buffer particles get the mass
+boundary that holds a level no water passes), ``extrapolated`` (the normal velocity of the
+water in front of the interface, so water passes both ways) or ``outflow`` (that velocity where
+it points out of the domain: an outlet).  New buffer particles get the mass
 rho dx^2 / S of the scene's water at their density.  The engine fills the band to the level
 where the blocks leave it empty.
 """
@@ -17,7 +18,7 @@ import math
 
 from ..errors import ConfigError
 
-VELOCITY_CODE = {"zero": 0, "extrapolated": 1}
+VELOCITY_CODE = {"zero": 0, "extrapolated": 1, "outflow": 2}
 
 
 def _on_lattice(value: float, origin: float, dx: float) -> bool:

@@ -345,12 +345,14 @@ properties:
                 t: {type: array, minItems: 1, maxItems: 256, items: {type: number, minimum: 0}, description: "times [s], increasing"}
                 z: {type: array, minItems: 1, maxItems: 256, items: {type: number}, description: "levels [m]"}
         velocity:
-          enum: [zero, extrapolated]
+          enum: [zero, extrapolated, outflow]
           default: extrapolated
           description: >
             velocity of the buffer: zero (a pressure boundary that holds a level no water passes)
             or extrapolated (the mean normal velocity of the water within one smoothing length h in
-            front of the interface, per row of height dx, so water passes both ways) [-]
+            front of the interface, per row of height dx, so water passes both ways) or outflow
+            (that velocity averaged over the depth where it points out of the domain, zero where
+            it points in: a tail-water outlet) [-]
   walls:
     type: object
     additionalProperties: false

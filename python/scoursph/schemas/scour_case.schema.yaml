@@ -109,8 +109,16 @@ properties:
     unit: m
     exclusiveMinimum: 0
     default: 0.2
+  reservoirs:
+    description: >
+      how the two levels are held: particles (the seaside reservoir fed by an emitter and
+      spilling over a weir, the landside basin spilling over a weir) or open (an open boundary at
+      each end of the domain, a hydrostatic buffer band holding the seaside and the landside level;
+      no feed, no weirs)
+    enum: [particles, open]
+    default: particles
   reservoir_feed:
-    description: inflow feeding the seaside reservoir near its far end; the excess spills over the seaside weir
+    description: inflow feeding the seaside reservoir near its far end; the excess spills over the seaside weir (reservoirs = particles)
     type: number
     unit: m2 s-1
     exclusiveMinimum: 0
