@@ -1,6 +1,6 @@
 /*
- * file_create.h -- creating the files a run writes next to its output without following a
- * symbolic link planted at their names.
+ * file_create.h -- creating the files and the folder a run writes next to its output without
+ * following a symbolic link planted at their names.
  */
 #ifndef SCOURSPH_FILE_CREATE_H
 #define SCOURSPH_FILE_CREATE_H
@@ -19,5 +19,15 @@ int file_unlink_stale(const char *path);
 
 /* Whether `path` is a regular file and not a symbolic link (lstat). */
 int file_is_regular(const char *path);
+
+/* Flush the regular file `path` (not through a link) to disk: 0, or -1 with errno set. */
+int file_sync(const char *path);
+
+/* Make `path` a directory: kept if it is one, else whatever is there (a file, a symbolic link
+ * itself, never its target) is removed and the directory created.  0, or -1 with errno set. */
+int file_real_dir(const char *path);
+
+/* Whether `path` is a directory and not a symbolic link (lstat). */
+int file_is_dir(const char *path);
 
 #endif
