@@ -1,9 +1,10 @@
 /*
- * output_hdf5.c -- one HDF5 file per run, written as PATH.part and renamed to PATH on close.
+ * output_hdf5.c -- the HDF5 output of a run: PATH (one file), with an XDMF sidecar (PATH with
+ * .xdmf) listing the frames for ParaView.
  *
- * Layout:
- *   /                      attributes: source, config (resolved YAML), every sph_params member
- *                          under its own name (write_params)
+ * Layout of PATH:
+ *   /                      attributes: source, config (resolved YAML), status, every sph_params
+ *                          member under its own name (write_params)
  *   /frames/000000 ...     one group per output frame, attributes time [s] and step;
  *                          datasets x y vx vy rho p type id over the real particles, and in
  *                          soil scenes sxx syy szz sxy [Pa] and gamma_max [1], in seepage
@@ -16,11 +17,19 @@
  *                          syy, sxy, porosity) an extendible frame x probe dataset (probes.c)
  *   /gauges/x, y_lo, y_hi, level  with gauges (sph_set_gauges): their lines, and the water
  *                          level [m] as an extendible frame x gauge dataset (gauges.c)
- * Each dataset carries `units` (UDUNITS) and `long_name`.  After every frame the file is
- * flushed and the XDMF sidecar (PATH with .xdmf) is rewritten atomically, so a run that is
- * killed keeps every finished frame readable.  A resumed run (checkpoint.c) reopens the
- * PATH.part it left, drops the frames written after its checkpoint and appends.
+ * Each dataset carries `units` (UDUNITS) and `long_name`.
+ *
+ * While the run goes on, nothing is written to PATH: the header (root attributes, probes,
+ * gauges, bodies without their series) and each frame (its group and its row of every series)
+ * go to files of their own in the frames folder (PATH without its extension, with .frames;
+ * output_folder.c), each written whole and renamed into place, never changed after; the XDMF
+ * sidecar, rewritten atomically after every frame, points into them.  A run killed at any
+ * point keeps every finished frame readable there.  Closing combines the folder into PATH and
+ * removes it.  A resumed run (checkpoint.c) drops the frame files after its checkpoint and
+ * writes on.
  */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
 #include <hdf5.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -28,6 +37,8 @@
 #include <string.h>
 #include "sim.h"
 #include "file_create.h"
+#include "h5_file.h"
+#include "output_folder.h"
 #include "output_hdf5.h"
 #include "rigid_body.h"
 #include "probes.h"
@@ -77,20 +88,14 @@ static const struct out_field body_fields[] = {
 #define N_BODY_FIELDS (sizeof body_fields / sizeof body_fields[0])
 
 struct sph_output {
-    hid_t file;
-    char path[1024], part[1040], xdmf[1040], h5name[1024];
+    char path[1024];                 /* the output file, written on close */
+    char dir[1040], dirname[1040];   /* the frames folder, and its name (for the XDMF) */
+    char xdmf[1040], h5name[1024];   /* the XDMF sidecar, the output file's name */
     long nframes, cap;
-    double *times;
+    double *times;                   /* time and particle count of each frame (for the XDMF) */
     long *counts;
-    hid_t diag[N_DIAG];
-    hid_t *body_ds;          /* n_bodies x N_BODY_FIELDS datasets (NULL without bodies) */
-    int n_bodies;
-    hid_t probe[PROBE_NQ];   /* /probes/<q>, frames x probes (0 without probes) */
-    hid_t gauge;             /* /gauges/level, frames x gauges (0 without gauges) */
     int wanted[N_FRAME_FIELDS];
 };
-
-static void set_paths(struct sph_output *o, const char *path);
 
 /* Mark the requested fields; x, y, type, id are always written. Returns the unknown one. */
 static const char *select_fields(struct sph_output *o, const char *fields, int soil, int seep)
@@ -121,33 +126,9 @@ static const char *select_fields(struct sph_output *o, const char *fields, int s
     return NULL;
 }
 
-static int write_str_attr(hid_t loc, const char *name, const char *value)
-{
-    hid_t t = H5Tcopy(H5T_C_S1);
-    H5Tset_size(t, strlen(value) + 1);
-    H5Tset_cset(t, H5T_CSET_UTF8);
-    hid_t sp = H5Screate(H5S_SCALAR);
-    hid_t a = H5Acreate2(loc, name, t, sp, H5P_DEFAULT, H5P_DEFAULT);
-    herr_t st = a < 0 ? -1 : H5Awrite(a, t, value);
-    if (a >= 0) H5Aclose(a);
-    H5Sclose(sp);
-    H5Tclose(t);
-    return st < 0 ? -1 : 0;
-}
-
-static int write_num_attr(hid_t loc, const char *name, hid_t type, const void *v, hsize_t n)
-{
-    hid_t sp = n == 1 ? H5Screate(H5S_SCALAR) : H5Screate_simple(1, &n, NULL);
-    hid_t a = H5Acreate2(loc, name, type, sp, H5P_DEFAULT, H5P_DEFAULT);
-    herr_t st = a < 0 ? -1 : H5Awrite(a, type, v);
-    if (a >= 0) H5Aclose(a);
-    H5Sclose(sp);
-    return st < 0 ? -1 : 0;
-}
-
 static int label(hid_t ds, const struct out_field *f)
 {
-    return write_str_attr(ds, "units", f->units) | write_str_attr(ds, "long_name", f->long_name);
+    return h5_str_attr(ds, "units", f->units) | h5_str_attr(ds, "long_name", f->long_name);
 }
 
 /* Every member of struct sph_params (one row each in params_table.h), in declaration order, as a
@@ -172,422 +153,252 @@ static int write_params(hid_t file, const struct sph_params *p)
     for (size_t k = 0; k < N_PARAM_ATTRS && !rc; k++) {
         const struct param_attr *a = &param_attrs[k];
         const char *v = (const char *)p + a->off;
-        rc = write_num_attr(file, a->name, a->is_int ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE, v, a->n);
+        rc = h5_num_attr(file, a->name, a->is_int ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE, v, a->n);
     }
     return rc;
 }
 
-static hid_t make_diag(hid_t grp, const struct out_field *f)
+/* A labelled dataset of rank 1 (n values) or 2 (1 x n: one row of a frame x item series). */
+static int write_dataset_rank(hid_t grp, const struct out_field *f, hid_t type, const void *data, int rank,
+                              hsize_t n)
 {
-    hsize_t dim = 0, maxdim = H5S_UNLIMITED, chunk = 256;
-    hid_t sp = H5Screate_simple(1, &dim, &maxdim);
-    hid_t pl = H5Pcreate(H5P_DATASET_CREATE);
-    H5Pset_chunk(pl, 1, &chunk);
-    hid_t ds = H5Dcreate2(grp, f->name, f->is_int ? H5T_NATIVE_LONG : H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, pl,
-                          H5P_DEFAULT);
-    H5Pclose(pl);
-    H5Sclose(sp);
-    if (ds >= 0) label(ds, f);
-    return ds;
-}
-
-static void close_body_series(struct sph_output *o)
-{
-    for (long k = 0; k < (long)o->n_bodies * (long)N_BODY_FIELDS; k++)
-        if (o->body_ds[k] > 0) H5Dclose(o->body_ds[k]);
-    free(o->body_ds);
-    o->body_ds = NULL;
-    o->n_bodies = 0;
-}
-
-static int write_dataset(hid_t grp, const struct out_field *f, const void *data, hsize_t n);
-
-/* /probes: positions x, y [m] and one extendible (frame x probe) dataset per quantity. */
-static int make_probes(hid_t file, const struct sim *s, hid_t *ds)
-{
-    hid_t g = H5Gcreate2(file, "probes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (g < 0) return -1;
-    int rc = 0;
-    hsize_t np = (hsize_t)s->n_probe;
-    double *xy[2] = { malloc(np * sizeof(double)), malloc(np * sizeof(double)) };
-    for (int a = 0; a < 2 && xy[0] && xy[1]; a++) {
-        for (hsize_t k = 0; k < np; k++) xy[a][k] = s->probe_xy[2 * k + a];
-        struct out_field f = { a ? "y" : "x", "m", a ? "probe y position" : "probe x position", 0, 0 };
-        rc |= write_dataset(g, &f, xy[a], np);
-    }
-    if (!xy[0] || !xy[1]) rc = -1;
-    free(xy[0]);
-    free(xy[1]);
-    hsize_t dim[2] = { 0, np }, maxdim[2] = { H5S_UNLIMITED, np }, chunk[2] = { 64, np };
-    for (int q = 0; q < PROBE_NQ && !rc; q++) {
-        hid_t sp = H5Screate_simple(2, dim, maxdim), pl = H5Pcreate(H5P_DATASET_CREATE);
-        H5Pset_chunk(pl, 2, chunk);
-        ds[q] = H5Dcreate2(g, probe_names[q], H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, pl, H5P_DEFAULT);
-        H5Pclose(pl);
-        H5Sclose(sp);
-        struct out_field f = { probe_names[q], probe_units[q], probe_long_names[q], 0, 0 };
-        rc |= ds[q] < 0 ? -1 : label(ds[q], &f);
-    }
-    if (!rc) rc = write_str_attr(g, "sampling", s->probe_acc
-                                 ? "time mean over the steps since the previous frame (the first frame: its instant)"
-                                 : "instantaneous, at the frame time");
-    H5Gclose(g);
-    return rc;
-}
-
-/* Row `row` of every probe dataset: the probes' values now, or with time averaging on their
- * time means since the last frame (probes_record). */
-static int append_probes(const struct sim *s, struct sph_output *o, long row)
-{
-    hsize_t np = (hsize_t)s->n_probe, size[2] = { (hsize_t)row + 1, np }, start[2] = { (hsize_t)row, 0 };
-    hsize_t count[2] = { 1, np };
-    double *v = malloc(np * PROBE_NQ * sizeof *v), *row_q = malloc(np * sizeof *row_q);
-    int rc = v && row_q ? 0 : -1;
-    for (hsize_t k = 0; k < np && !rc; k++) probes_record(s, (int)k, v + k * PROBE_NQ);
-    for (int q = 0; q < PROBE_NQ && !rc; q++) {
-        for (hsize_t k = 0; k < np; k++) row_q[k] = v[k * PROBE_NQ + q];
-        if (H5Dset_extent(o->probe[q], size) < 0) { rc = -1; break; }
-        hid_t fs = H5Dget_space(o->probe[q]), ms = H5Screate_simple(2, count, NULL);
-        H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL);
-        if (H5Dwrite(o->probe[q], H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, row_q) < 0) rc = -1;
-        H5Sclose(ms);
-        H5Sclose(fs);
-    }
-    free(v);
-    free(row_q);
-    return rc;
-}
-
-/* /gauges: lines x, y_lo, y_hi [m] and the extendible (frame x gauge) level [m]. */
-static int make_gauges(hid_t file, const struct sim *s, hid_t *ds)
-{
-    hid_t g = H5Gcreate2(file, "gauges", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (g < 0) return -1;
-    int rc = 0;
-    hsize_t ng = (hsize_t)s->n_gauge;
-    double *v = malloc(ng * sizeof *v);
-    static const struct out_field line[3] = {
-        { "x", "m", "gauge x position", 0, 0 }, { "y_lo", "m", "gauge line bottom", 0, 0 },
-        { "y_hi", "m", "gauge line top", 0, 0 } };
-    for (int a = 0; a < 3 && v; a++) {
-        for (hsize_t k = 0; k < ng; k++) v[k] = s->gauge_xyy[3 * k + a];
-        rc |= write_dataset(g, &line[a], v, ng);
-    }
-    if (!v) rc = -1;
-    free(v);
-    hsize_t dim[2] = { 0, ng }, maxdim[2] = { H5S_UNLIMITED, ng }, chunk[2] = { 64, ng };
-    if (!rc) {
-        hid_t sp = H5Screate_simple(2, dim, maxdim), pl = H5Pcreate(H5P_DATASET_CREATE);
-        H5Pset_chunk(pl, 2, chunk);
-        *ds = H5Dcreate2(g, "level", H5T_NATIVE_DOUBLE, sp, H5P_DEFAULT, pl, H5P_DEFAULT);
-        H5Pclose(pl);
-        H5Sclose(sp);
-        struct out_field f = { "level", "m", "water level", 0, 0 };
-        rc = *ds < 0 ? -1 : label(*ds, &f);
-    }
-    H5Gclose(g);
-    return rc;
-}
-
-/* Row `row` of /gauges/level: the gauges' levels now. */
-static int append_gauges(const struct sim *s, struct sph_output *o, long row)
-{
-    hsize_t ng = (hsize_t)s->n_gauge, size[2] = { (hsize_t)row + 1, ng }, start[2] = { (hsize_t)row, 0 };
-    hsize_t count[2] = { 1, ng };
-    double *v = malloc(ng * sizeof *v);
-    if (!v) return -1;
-    for (hsize_t k = 0; k < ng; k++) v[k] = gauges_level(s, (int)k);
-    int rc = H5Dset_extent(o->gauge, size) < 0 ? -1 : 0;
-    if (!rc) {
-        hid_t fs = H5Dget_space(o->gauge), ms = H5Screate_simple(2, count, NULL);
-        H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, count, NULL);
-        if (H5Dwrite(o->gauge, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, v) < 0) rc = -1;
-        H5Sclose(ms);
-        H5Sclose(fs);
-    }
-    free(v);
-    return rc;
-}
-
-static void free_output(struct sph_output *o)
-{
-    if (!o) return;
-    close_body_series(o);
-    for (size_t k = 0; k < N_DIAG; k++)
-        if (o->diag[k] > 0) H5Dclose(o->diag[k]);
-    for (int q = 0; q < PROBE_NQ; q++)
-        if (o->probe[q] > 0) H5Dclose(o->probe[q]);
-    if (o->gauge > 0) H5Dclose(o->gauge);
-    if (o->file > 0) H5Fclose(o->file);
-    free(o->times);
-    free(o->counts);
-    free(o);
-}
-
-/* /bodies/<name>: one group per rigid body with its time series and attributes. */
-static int open_body_series(struct sim *s, struct sph_output *o)
-{
-    const int nb = s->par.n_bodies;
-    o->body_ds = calloc((size_t)nb * N_BODY_FIELDS, sizeof *o->body_ds);
-    if (!o->body_ds) return -1;
-    o->n_bodies = nb;
-    hid_t g = H5Gcreate2(o->file, "bodies", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (g < 0) return -1;
-    int rc = 0;
-    for (int k = 0; k < nb && !rc; k++) {
-        const struct rigid_body *b = &s->bodies[k];
-        hid_t bg = H5Gcreate2(g, b->name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-        if (bg < 0) { rc = -1; break; }
-        double v[2] = { b->vx, b->vy };
-        int number = k + 1;
-        rc |= write_num_attr(bg, "number", H5T_NATIVE_INT, &number, 1);
-        rc |= write_num_attr(bg, "width", H5T_NATIVE_DOUBLE, &b->width, 1);
-        rc |= write_num_attr(bg, "velocity", H5T_NATIVE_DOUBLE, v, 2);
-        for (size_t q = 0; q < N_BODY_FIELDS && !rc; q++) {
-            hid_t ds = make_diag(bg, &body_fields[q]);
-            o->body_ds[k * N_BODY_FIELDS + q] = ds;
-            if (ds < 0) rc = -1;
-        }
-        H5Gclose(bg);
-    }
-    H5Gclose(g);
-    return rc;
-}
-
-/* The checks and set-up shared by sph_output_open and sph_output_resume: a prepared scene, no
- * output open, a usable path, known fields; *out is the new output (its paths not set yet). */
-static int output_new(struct sim *s, const char *fn, const char *path, const char *fields, struct sph_output **out)
-{
-    if (!s->prepared) return sim_error(s, SPH_ESTATE, "%s: call sph_prepare first", fn);
-    if (s->out) return sim_error(s, SPH_ESTATE, "%s: an output is already open", fn);
-    if (!path || strlen(path) == 0 || strlen(path) > 1000)
-        return sim_error(s, SPH_EINVAL, "%s: output path is empty or longer than 1000 characters", fn);
-    /* no HDF5 clean-up at process exit: a file whose close failed (a full disk) stays open in
-     * the library, and flushing it again at exit crashes; the run has reported its error and
-     * keeps what it wrote (a no-op once the library is initialised) */
-    H5dont_atexit();
-    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
-    struct sph_output *o = calloc(1, sizeof *o);
-    if (!o) return sim_error(s, SPH_ENOMEM, "%s: out of memory", fn);
-    const char *bad = select_fields(o, fields, s->par.soil, s->seep != NULL);
-    if (bad) {
-        free(o);
-        return sim_error(s, SPH_EINVAL, "%s: unknown output field '%s'%s", fn, bad,
-                         s->par.soil ? " (porosity exists only in seepage scenes)"
-                                     : " (soil fields exist only in scenes with soil)");
-    }
-    *out = o;
-    return 0;
-}
-
-int sph_output_open(struct sim *s, const char *path, const char *config_yaml, const char *fields)
-{
-    const char *fn = "sph_output_open";
-    struct sph_output *o = NULL;
-    int rc0 = output_new(s, fn, path, fields, &o);
-    if (rc0) return rc0;
-    set_paths(o, path);
-    hid_t fapl = H5Pcreate(H5P_FILE_ACCESS);
-    /* v1.8 format: the newest one marks the file 'open for writing' in its superblock, and a
-     * killed writer never clears the mark, so readers would refuse every finished frame */
-    H5Pset_libver_bounds(fapl, H5F_LIBVER_EARLIEST, H5F_LIBVER_V18);
-    /* a new file (O_EXCL) in place of whatever is at PATH.part: a symbolic link planted there
-     * is removed, never followed, and its target is never truncated */
-    o->file = file_unlink_stale(o->part) ? -1 : H5Fcreate(o->part, H5F_ACC_EXCL, H5P_DEFAULT, fapl);
-    H5Pclose(fapl);
-    if (o->file < 0) {
-        free_output(o);
-        return sim_error(s, SPH_EIO, "%s: cannot create '%s.part'", fn, path);
-    }
-    int rc = write_str_attr(o->file, "source", "scoursph SPH engine");
-    rc |= write_str_attr(o->file, "config", config_yaml ? config_yaml : "");
-    rc |= write_params(o->file, &s->par);
-    hid_t g = H5Gcreate2(o->file, "frames", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    hid_t d = H5Gcreate2(o->file, "diagnostics", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    for (size_t k = 0; k < N_DIAG && d >= 0; k++) {
-        o->diag[k] = make_diag(d, &diag_fields[k]);
-        if (o->diag[k] < 0) rc = -1;
-    }
-    if (g >= 0) H5Gclose(g);
-    if (d >= 0) H5Gclose(d);
-    if (!rc && s->par.n_bodies > 0) rc = open_body_series(s, o);
-    if (!rc && s->n_probe > 0) rc = make_probes(o->file, s, o->probe);
-    if (!rc && s->n_gauge > 0) rc = make_gauges(o->file, s, &o->gauge);
-    if (rc || g < 0 || d < 0) {
-        remove(o->part);
-        free_output(o);
-        return sim_error(s, SPH_EIO, "%s: cannot write the header of '%s.part'", fn, path);
-    }
-    s->out = o;
-    return 0;
-}
-
-/* Set the XDMF paths and the file name of an output at `path`. */
-static void set_paths(struct sph_output *o, const char *path)
-{
-    snprintf(o->path, sizeof o->path, "%s", path);
-    snprintf(o->part, sizeof o->part, "%s.part", path);
-    snprintf(o->xdmf, sizeof o->xdmf, "%s", path);
-    char *dot = strrchr(o->xdmf, '.'), *slash = strrchr(o->xdmf, '/');
-    if (dot && (!slash || dot > slash)) *dot = '\0';
-    strcat(o->xdmf, ".xdmf");
-    snprintf(o->h5name, sizeof o->h5name, "%s", slash ? strrchr(path, '/') + 1 : path);
-}
-
-static int remember_frame(struct sph_output *o, double t, long n);
-static int write_xdmf(const struct sph_output *o, int closed);
-
-/* Reopen the body and probe series of an output being continued (sph_output_resume). */
-static int reopen_series(struct sim *s, struct sph_output *o)
-{
-    char name[256];
-    int rc = 0;
-    if (s->par.n_bodies > 0) {
-        o->body_ds = calloc((size_t)s->par.n_bodies * N_BODY_FIELDS, sizeof *o->body_ds);
-        if (!o->body_ds) return -1;
-        o->n_bodies = s->par.n_bodies;
-        for (int k = 0; k < s->par.n_bodies && !rc; k++)
-            for (size_t f = 0; f < N_BODY_FIELDS && !rc; f++) {
-                snprintf(name, sizeof name, "bodies/%s/%s", s->bodies[k].name, body_fields[f].name);
-                hid_t ds = H5Dopen2(o->file, name, H5P_DEFAULT);
-                o->body_ds[(size_t)k * N_BODY_FIELDS + f] = ds;
-                if (ds < 0) rc = -1;
-            }
-    }
-    for (int q = 0; q < PROBE_NQ && s->n_probe > 0 && !rc; q++) {
-        snprintf(name, sizeof name, "probes/%s", probe_names[q]);
-        o->probe[q] = H5Dopen2(o->file, name, H5P_DEFAULT);
-        if (o->probe[q] < 0) rc = -1;
-    }
-    if (s->n_gauge > 0 && !rc) {
-        o->gauge = H5Dopen2(o->file, "gauges/level", H5P_DEFAULT);
-        if (o->gauge < 0) rc = -1;
-    }
-    return rc;
-}
-
-/* Cut an extendible series (1-D, or 2-D frame x item) back to `rows` rows. */
-static int cut_rows(hid_t ds, hsize_t rows)
-{
-    hid_t sp = H5Dget_space(ds);
-    hsize_t dim[2] = { 0, 0 };
-    int nd = H5Sget_simple_extent_dims(sp, dim, NULL);
-    H5Sclose(sp);
-    if (nd < 1) return -1;
-    dim[0] = rows;
-    return H5Dset_extent(ds, dim) < 0 ? -1 : 0;
-}
-
-/* Keep the frames of steps <= step (remembered for the XDMF), delete the later ones, cut the
- * diagnostics and the body, probe and gauge series to the same rows.  Frames are named 000000,
- * 000001, ... in order. */
-static int truncate_frames(struct sph_output *o, long step)
-{
-    hid_t g = H5Gopen2(o->file, "frames", H5P_DEFAULT);
-    if (g < 0) return -1;
-    hsize_t nlinks = 0;
-    H5G_info_t info;
-    int rc = H5Gget_info(g, &info) < 0 ? -1 : 0;
-    if (!rc) nlinks = info.nlinks;
-    for (hsize_t k = 0; k < nlinks && !rc; k++) {
-        char name[16];
-        snprintf(name, sizeof name, "%06ld", (long)k);
-        hid_t fr = H5Gopen2(g, name, H5P_DEFAULT);
-        long fstep = -1;
-        double t = 0.0;
-        hid_t a1 = H5Aopen(fr, "step", H5P_DEFAULT), a2 = H5Aopen(fr, "time", H5P_DEFAULT);
-        int ok = fr >= 0 && a1 >= 0 && a2 >= 0 && H5Aread(a1, H5T_NATIVE_LONG, &fstep) >= 0 &&
-                 H5Aread(a2, H5T_NATIVE_DOUBLE, &t) >= 0;
-        hid_t ds = ok ? H5Dopen2(fr, "x", H5P_DEFAULT) : -1;
-        hssize_t n = ds >= 0 ? H5Sget_simple_extent_npoints(H5Dget_space(ds)) : -1;
-        if (ds >= 0) H5Dclose(ds);
-        if (a1 >= 0) H5Aclose(a1);
-        if (a2 >= 0) H5Aclose(a2);
-        if (fr >= 0) H5Gclose(fr);
-        if (ok && n >= 0 && fstep <= step && (long)k == o->nframes) rc = remember_frame(o, t, (long)n);
-        else if (H5Ldelete(g, name, H5P_DEFAULT) < 0) rc = -1;
-    }
-    H5Gclose(g);
-    hsize_t rows = (hsize_t)o->nframes;
-    for (size_t k = 0; k < N_DIAG && !rc; k++)
-        if (H5Dset_extent(o->diag[k], &rows) < 0) rc = -1;
-    for (long k = 0; k < (long)o->n_bodies * (long)N_BODY_FIELDS && !rc; k++) rc = cut_rows(o->body_ds[k], rows);
-    for (int q = 0; q < PROBE_NQ && !rc; q++)
-        if (o->probe[q] > 0) rc = cut_rows(o->probe[q], rows);
-    if (!rc && o->gauge > 0) rc = cut_rows(o->gauge, rows);
-    return rc;
-}
-
-int sph_output_resume(struct sim *s, const char *path, const char *fields)
-{
-    const char *fn = "sph_output_resume";
-    if (!s->prepared) return sim_error(s, SPH_ESTATE, "%s: call sph_prepare (and sph_checkpoint_read) first", fn);
-    struct sph_output *o = NULL;
-    int rc0 = output_new(s, fn, path, fields, &o);
-    if (rc0) return rc0;
-    set_paths(o, path);
-    /* only the regular file a run left, not the target of a link planted at its name */
-    o->file = file_is_regular(o->part) ? H5Fopen(o->part, H5F_ACC_RDWR, H5P_DEFAULT) : -1;
-    if (o->file < 0) {
-        free_output(o);
-        return sim_error(s, SPH_EIO, "%s: cannot reopen '%s' for appending", fn, o->part);
-    }
-    int rc = 0;
-    for (size_t k = 0; k < N_DIAG && !rc; k++) {
-        char name[64];
-        snprintf(name, sizeof name, "diagnostics/%s", diag_fields[k].name);
-        o->diag[k] = H5Dopen2(o->file, name, H5P_DEFAULT);
-        if (o->diag[k] < 0) rc = -1;
-    }
-    if (!rc) rc = reopen_series(s, o);
-    if (!rc) rc = truncate_frames(o, s->step);
-    if (!rc && H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0) rc = -1;
-    if (!rc) rc = write_xdmf(o, 0);
-    if (rc) {
-        free_output(o);
-        return sim_error(s, SPH_EIO, "%s: '%s' is not an scoursph output that can be continued", fn, o->part);
-    }
-    s->out = o;
-    return 0;
-}
-
-static int write_dataset(hid_t grp, const struct out_field *f, const void *data, hsize_t n)
-{
-    hid_t sp = H5Screate_simple(1, &n, NULL);
-    hid_t t = f->is_int ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE;
-    hid_t ds = H5Dcreate2(grp, f->name, t, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    hsize_t dim[2] = { rank == 2 ? 1 : n, n };
+    hid_t sp = H5Screate_simple(rank, dim, NULL);
+    hid_t ds = H5Dcreate2(grp, f->name, type, sp, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
     int rc = ds < 0 ? -1 : 0;
-    if (!rc && n > 0 && H5Dwrite(ds, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) rc = -1;
+    if (!rc && n > 0 && H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) rc = -1;
     if (!rc) rc = label(ds, f);
     if (ds >= 0) H5Dclose(ds);
     H5Sclose(sp);
     return rc;
 }
 
-static int append_diag(hid_t ds, const struct out_field *f, long row, double v)
+static int write_dataset(hid_t grp, const struct out_field *f, const void *data, hsize_t n)
 {
-    hsize_t newsize = (hsize_t)row + 1, start = (hsize_t)row, one = 1;
-    if (H5Dset_extent(ds, &newsize) < 0) return -1;
-    hid_t fs = H5Dget_space(ds);
-    H5Sselect_hyperslab(fs, H5S_SELECT_SET, &start, NULL, &one, NULL);
-    hid_t ms = H5Screate_simple(1, &one, NULL);
-    herr_t st;
-    if (f->is_int) { long lv = (long)v; st = H5Dwrite(ds, H5T_NATIVE_LONG, ms, fs, H5P_DEFAULT, &lv); }
-    else st = H5Dwrite(ds, H5T_NATIVE_DOUBLE, ms, fs, H5P_DEFAULT, &v);
-    H5Sclose(ms);
-    H5Sclose(fs);
-    return st < 0 ? -1 : 0;
+    return write_dataset_rank(grp, f, f->is_int ? H5T_NATIVE_INT : H5T_NATIVE_DOUBLE, data, 1, n);
+}
+
+/* A group at `name` (created with the groups above it), or -1. */
+static hid_t make_group(hid_t loc, const char *name)
+{
+    hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+    H5Pset_create_intermediate_group(lcpl, 1);
+    hid_t g = H5Gcreate2(loc, name, lcpl, H5P_DEFAULT, H5P_DEFAULT);
+    H5Pclose(lcpl);
+    return g;
+}
+
+/* ------------------------------------------------------------------ the header file */
+
+/* /probes/x, y [m] and how the probe series are sampled. */
+static int header_probes(hid_t file, const struct sim *s)
+{
+    hid_t g = H5Gcreate2(file, "probes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) return -1;
+    hsize_t np = (hsize_t)s->n_probe;
+    double *v = malloc(np * sizeof *v);
+    int rc = v ? 0 : -1;
+    for (int a = 0; a < 2 && !rc; a++) {
+        for (hsize_t k = 0; k < np; k++) v[k] = s->probe_xy[2 * k + a];
+        struct out_field f = { a ? "y" : "x", "m", a ? "probe y position" : "probe x position", 0, 0 };
+        rc = write_dataset(g, &f, v, np);
+    }
+    free(v);
+    if (!rc) rc = h5_str_attr(g, "sampling", s->probe_acc
+                              ? "time mean over the steps since the previous frame (the first frame: its instant)"
+                              : "instantaneous, at the frame time");
+    H5Gclose(g);
+    return rc;
+}
+
+/* /gauges/x, y_lo, y_hi [m]: the gauges' lines. */
+static int header_gauges(hid_t file, const struct sim *s)
+{
+    hid_t g = H5Gcreate2(file, "gauges", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) return -1;
+    hsize_t ng = (hsize_t)s->n_gauge;
+    double *v = malloc(ng * sizeof *v);
+    static const struct out_field line[3] = {
+        { "x", "m", "gauge x position", 0, 0 }, { "y_lo", "m", "gauge line bottom", 0, 0 },
+        { "y_hi", "m", "gauge line top", 0, 0 } };
+    int rc = v ? 0 : -1;
+    for (int a = 0; a < 3 && !rc; a++) {
+        for (hsize_t k = 0; k < ng; k++) v[k] = s->gauge_xyy[3 * k + a];
+        rc = write_dataset(g, &line[a], v, ng);
+    }
+    free(v);
+    H5Gclose(g);
+    return rc;
+}
+
+/* /bodies/<name>: one group per rigid body with its number, width and velocity. */
+static int header_bodies(hid_t file, const struct sim *s)
+{
+    hid_t g = H5Gcreate2(file, "bodies", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    if (g < 0) return -1;
+    int rc = 0;
+    for (int k = 0; k < s->par.n_bodies && !rc; k++) {
+        const struct rigid_body *b = &s->bodies[k];
+        hid_t bg = H5Gcreate2(g, b->name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+        if (bg < 0) { rc = -1; break; }
+        double v[2] = { b->vx, b->vy };
+        int number = k + 1;
+        rc |= h5_num_attr(bg, "number", H5T_NATIVE_INT, &number, 1);
+        rc |= h5_num_attr(bg, "width", H5T_NATIVE_DOUBLE, &b->width, 1);
+        rc |= h5_num_attr(bg, "velocity", H5T_NATIVE_DOUBLE, v, 2);
+        H5Gclose(bg);
+    }
+    H5Gclose(g);
+    return rc;
+}
+
+/* The frames folder's header: what PATH holds besides the frames and the series. */
+static int write_header(const struct sim *s, const struct sph_output *o, const char *config_yaml)
+{
+    char path[1400], tmp[1500];
+    if (output_folder_file(path, sizeof path, o->dir, -1)) return -1;
+    hid_t f = h5_file_begin(path, tmp, sizeof tmp);
+    if (f < 0) return -1;
+    int rc = h5_str_attr(f, "source", "scoursph SPH engine");
+    rc |= h5_str_attr(f, "config", config_yaml ? config_yaml : "");
+    rc |= write_params(f, &s->par);
+    if (!rc && s->n_probe > 0) rc = header_probes(f, s);
+    if (!rc && s->n_gauge > 0) rc = header_gauges(f, s);
+    if (!rc && s->par.n_bodies > 0) rc = header_bodies(f, s);
+    if (rc) {
+        h5_file_abandon(f, tmp);
+        return -1;
+    }
+    return h5_file_commit(f, tmp, path);
+}
+
+/* ------------------------------------------------------------------ a frame file */
+
+/* /frames/<k>: the particle fields of the frame. */
+static int frame_group(hid_t file, struct sim *s, const struct sph_output *o)
+{
+    char name[64];
+    snprintf(name, sizeof name, "frames/%06ld", o->nframes);
+    hid_t g = make_group(file, name);
+    if (g < 0) return -1;
+    int rc = h5_num_attr(g, "time", H5T_NATIVE_DOUBLE, &s->t, 1);
+    rc |= h5_num_attr(g, "step", H5T_NATIVE_LONG, &s->step, 1);
+    const void *data[N_FRAME_FIELDS] = { s->x, s->y, s->vx, s->vy, s->rho, s->p, s->type, s->id,
+                                         s->sxx, s->syy, s->szz, s->sxy, s->gamma_max, s->porosity };
+    for (size_t q = 0; q < N_FRAME_FIELDS && !rc; q++)
+        if (o->wanted[q]) rc = write_dataset(g, &frame_fields[q], data[q], (hsize_t)s->n);
+    H5Gclose(g);
+    return rc;
+}
+
+/* One value (a 1-D row) of a series in group g of the frame file. */
+static int series_value(hid_t g, const struct out_field *f, double v)
+{
+    long lv = (long)v;
+    return f->is_int ? write_dataset_rank(g, f, H5T_NATIVE_LONG, &lv, 1, 1)
+                     : write_dataset_rank(g, f, H5T_NATIVE_DOUBLE, &v, 1, 1);
+}
+
+/* The frame's row of the diagnostics. */
+static int frame_diagnostics(hid_t file, struct sim *s)
+{
+    struct sph_diag d;
+    sph_diagnostics(s, &d);
+    double row[N_DIAG] = { d.time, (double)d.step, d.dt, d.ekin, d.max_rho_err, d.max_speed, (double)d.n_particles };
+    hid_t g = H5Gcreate2(file, "diagnostics", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    int rc = g < 0 ? -1 : 0;
+    for (size_t k = 0; k < N_DIAG && !rc; k++) rc = series_value(g, &diag_fields[k], row[k]);
+    if (g >= 0) H5Gclose(g);
+    return rc;
+}
+
+/* The frame's row of every rigid body's series (sph_body_state). */
+static int frame_bodies(hid_t file, struct sim *s)
+{
+    hid_t g = H5Gcreate2(file, "bodies", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    int rc = g < 0 ? -1 : 0;
+    for (int k = 0; k < s->par.n_bodies && !rc; k++) {
+        struct sph_body_state b;
+        hid_t bg = sph_body_state(s, k + 1, &b) ? -1 : H5Gcreate2(g, s->bodies[k].name, H5P_DEFAULT, H5P_DEFAULT,
+                                                                   H5P_DEFAULT);
+        if (bg < 0) { rc = -1; break; }
+        double v[N_BODY_FIELDS] = { b.fx, b.fy, b.pressure, b.ux, b.uy };
+        for (size_t q = 0; q < N_BODY_FIELDS && !rc; q++) rc = series_value(bg, &body_fields[q], v[q]);
+        H5Gclose(bg);
+    }
+    if (g >= 0) H5Gclose(g);
+    return rc;
+}
+
+/* The frame's row (1 x probe) of every probe quantity: the values now, or with time averaging
+ * their time means since the last frame (probes_record). */
+static int frame_probes(hid_t file, const struct sim *s)
+{
+    hsize_t np = (hsize_t)s->n_probe;
+    double *v = malloc(np * PROBE_NQ * sizeof *v), *row = malloc(np * sizeof *row);
+    hid_t g = v && row ? H5Gcreate2(file, "probes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT) : -1;
+    int rc = g < 0 ? -1 : 0;
+    for (hsize_t k = 0; k < np && !rc; k++) probes_record(s, (int)k, v + k * PROBE_NQ);
+    for (int q = 0; q < PROBE_NQ && !rc; q++) {
+        for (hsize_t k = 0; k < np; k++) row[k] = v[k * PROBE_NQ + q];
+        struct out_field f = { probe_names[q], probe_units[q], probe_long_names[q], 0, 0 };
+        rc = write_dataset_rank(g, &f, H5T_NATIVE_DOUBLE, row, 2, np);
+    }
+    if (g >= 0) H5Gclose(g);
+    free(v);
+    free(row);
+    return rc;
+}
+
+/* The frame's row (1 x gauge) of the water levels. */
+static int frame_gauges(hid_t file, const struct sim *s)
+{
+    hsize_t ng = (hsize_t)s->n_gauge;
+    double *v = malloc(ng * sizeof *v);
+    hid_t g = v ? H5Gcreate2(file, "gauges", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT) : -1;
+    int rc = g < 0 ? -1 : 0;
+    for (hsize_t k = 0; k < ng && !rc; k++) v[k] = gauges_level(s, (int)k);
+    static const struct out_field f = { "level", "m", "water level", 0, 0 };
+    if (!rc) rc = write_dataset_rank(g, &f, H5T_NATIVE_DOUBLE, v, 2, ng);
+    if (g >= 0) H5Gclose(g);
+    free(v);
+    return rc;
+}
+
+/* Frame o->nframes as its own file in the frames folder. */
+static int write_frame_file(struct sim *s, const struct sph_output *o)
+{
+    char path[1400], tmp[1500];
+    if (output_folder_file(path, sizeof path, o->dir, o->nframes)) return -1;
+    hid_t f = h5_file_begin(path, tmp, sizeof tmp);
+    if (f < 0) return -1;
+    int rc = frame_group(f, s, o);
+    if (!rc) rc = frame_diagnostics(f, s);
+    if (!rc && s->par.n_bodies > 0) rc = frame_bodies(f, s);
+    if (!rc && s->n_probe > 0) rc = frame_probes(f, s);
+    if (!rc && s->n_gauge > 0) rc = frame_gauges(f, s);
+    if (rc) {
+        h5_file_abandon(f, tmp);
+        return -1;
+    }
+    return h5_file_commit(f, tmp, path);
+}
+
+/* ------------------------------------------------------------------ the XDMF sidecar */
+
+/* Where frame k's dataset `field` lies, as the XDMF names it (relative to the sidecar): in its
+ * frame file while the run goes on, in PATH once closed. */
+static void xdmf_ref(char *buf, size_t cap, const struct sph_output *o, int closed, long k, const char *field)
+{
+    if (closed) snprintf(buf, cap, "%s:/frames/%06ld/%s", o->h5name, k, field);
+    else snprintf(buf, cap, "%s/%06ld.h5:/frames/%06ld/%s", o->dirname, k, k, field);
 }
 
 /* Rewrite the XDMF sidecar listing every frame written so far (temporary file created anew,
- * never through a symbolic link (file_create.c), then renamed over the sidecar). It
- * names the .part file while the run goes on (so a killed run opens as it is) and the final
- * file once closed. */
+ * never through a symbolic link (file_create.c), then renamed over the sidecar). */
 static int write_xdmf(const struct sph_output *o, int closed)
 {
-    char h5ref[1040];
-    snprintf(h5ref, sizeof h5ref, "%s%s", o->h5name, closed ? "" : ".part");
-    char tmp[1100];
+    char tmp[1100], ref[2200];
     snprintf(tmp, sizeof tmp, "%s.tmp", o->xdmf);
     FILE *f = file_create_new(tmp);
     if (!f) return -1;
@@ -599,17 +410,20 @@ static int write_xdmf(const struct sph_output *o, int closed)
         fprintf(f, "    <Time Value=\"%.17g\"/>\n", o->times[k]);
         fprintf(f, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%ld\"/>\n", n);
         fprintf(f, "    <Geometry GeometryType=\"X_Y\">\n");
-        for (int c = 0; c < 2; c++)
+        for (int c = 0; c < 2; c++) {
+            xdmf_ref(ref, sizeof ref, o, closed, k, c ? "y" : "x");
             fprintf(f, "     <DataItem Dimensions=\"%ld\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">"
-                       "%s:/frames/%06ld/%s</DataItem>\n", n, h5ref, k, c ? "y" : "x");
+                       "%s</DataItem>\n", n, ref);
+        }
         fprintf(f, "    </Geometry>\n");
         for (size_t q = 2; q < N_FRAME_FIELDS; q++) {
             const struct out_field *fd = &frame_fields[q];
             if (!o->wanted[q]) continue;
+            xdmf_ref(ref, sizeof ref, o, closed, k, fd->name);
             fprintf(f, "    <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\">\n"
                        "     <DataItem Dimensions=\"%ld\" NumberType=\"%s\" Precision=\"%d\" Format=\"HDF\">"
-                       "%s:/frames/%06ld/%s</DataItem>\n    </Attribute>\n",
-                    fd->name, n, fd->is_int ? "Int" : "Float", fd->is_int ? 4 : 8, h5ref, k, fd->name);
+                       "%s</DataItem>\n    </Attribute>\n",
+                    fd->name, n, fd->is_int ? "Int" : "Float", fd->is_int ? 4 : 8, ref);
         }
         fprintf(f, "   </Grid>\n");
     }
@@ -620,18 +434,38 @@ static int write_xdmf(const struct sph_output *o, int closed)
     return rename(tmp, o->xdmf) ? -1 : 0;
 }
 
-/* One row of every body's time series: the state at this frame (sph_body_state). */
-static int append_body_rows(struct sim *s, struct sph_output *o)
+/* ------------------------------------------------------------------ the output's life cycle */
+
+static void free_output(struct sph_output *o)
 {
-    int rc = 0;
-    for (int k = 0; k < o->n_bodies && !rc; k++) {
-        struct sph_body_state b;
-        if (sph_body_state(s, k + 1, &b)) return -1;
-        double row[N_BODY_FIELDS] = { b.fx, b.fy, b.pressure, b.ux, b.uy };
-        for (size_t q = 0; q < N_BODY_FIELDS && !rc; q++)
-            rc = append_diag(o->body_ds[k * N_BODY_FIELDS + q], &body_fields[q], o->nframes, row[q]);
-    }
-    return rc;
+    if (!o) return;
+    free(o->times);
+    free(o->counts);
+    free(o);
+}
+
+/* Set the paths of an output at `path`: PATH without its extension gives the sidecar
+ * (.xdmf) and the frames folder (.frames). */
+static void set_paths(struct sph_output *o, const char *path)
+{
+    char base[1024];
+    snprintf(o->path, sizeof o->path, "%s", path);
+    snprintf(base, sizeof base, "%s", path);
+    char *dot = strrchr(base, '.'), *slash = strrchr(base, '/');
+    if (dot && (!slash || dot > slash)) *dot = '\0';
+    snprintf(o->xdmf, sizeof o->xdmf, "%s.xdmf", base);
+    snprintf(o->dir, sizeof o->dir, "%s.frames", base);
+    const char *bs = strrchr(base, '/');
+    snprintf(o->dirname, sizeof o->dirname, "%s.frames", bs ? bs + 1 : base);
+    snprintf(o->h5name, sizeof o->h5name, "%s", slash ? strrchr(path, '/') + 1 : path);
+}
+
+/* Remove the temporary file a combine killed midway left (PATH.tmp). */
+static int remove_stale_combine(const struct sph_output *o)
+{
+    char tmp[1100];
+    snprintf(tmp, sizeof tmp, "%s.tmp", o->path);
+    return file_unlink_stale(tmp);
 }
 
 static int remember_frame(struct sph_output *o, double t, long n)
@@ -652,39 +486,65 @@ static int remember_frame(struct sph_output *o, double t, long n)
     return 0;
 }
 
-static int write_frame_group(struct sim *s, struct sph_output *o)
+/* The checks and set-up shared by sph_output_open and sph_output_resume: a prepared scene, no
+ * output open, a usable path, known fields; *out is the new output with its paths set. */
+static int output_new(struct sim *s, const char *fn, const char *path, const char *fields, struct sph_output **out)
 {
-    char name[64];
-    snprintf(name, sizeof name, "frames/%06ld", o->nframes);
-    hid_t g = H5Gcreate2(o->file, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    if (g < 0) return -1;
-    int rc = write_num_attr(g, "time", H5T_NATIVE_DOUBLE, &s->t, 1);
-    rc |= write_num_attr(g, "step", H5T_NATIVE_LONG, &s->step, 1);
-    const void *data[N_FRAME_FIELDS] = { s->x, s->y, s->vx, s->vy, s->rho, s->p, s->type, s->id,
-                                         s->sxx, s->syy, s->szz, s->sxy, s->gamma_max, s->porosity };
-    for (size_t q = 0; q < N_FRAME_FIELDS && !rc; q++)
-        if (o->wanted[q]) rc = write_dataset(g, &frame_fields[q], data[q], (hsize_t)s->n);
-    H5Gclose(g);
-    return rc;
+    if (!s->prepared) return sim_error(s, SPH_ESTATE, "%s: call sph_prepare first", fn);
+    if (s->out) return sim_error(s, SPH_ESTATE, "%s: an output is already open", fn);
+    if (!path || strlen(path) == 0 || strlen(path) > 1000)
+        return sim_error(s, SPH_EINVAL, "%s: output path is empty or longer than 1000 characters", fn);
+    /* no HDF5 clean-up at process exit: a file whose close failed (a full disk) stays open in
+     * the library, and flushing it again at exit crashes; the run has reported its error and
+     * keeps what it wrote (a no-op once the library is initialised) */
+    H5dont_atexit();
+    H5Eset_auto2(H5E_DEFAULT, NULL, NULL);
+    struct sph_output *o = calloc(1, sizeof *o);
+    if (!o) return sim_error(s, SPH_ENOMEM, "%s: out of memory", fn);
+    const char *bad = select_fields(o, fields, s->par.soil, s->seep != NULL);
+    if (bad) {
+        free(o);
+        return sim_error(s, SPH_EINVAL, "%s: unknown output field '%s'%s", fn, bad,
+                         s->par.soil ? " (porosity exists only in seepage scenes)"
+                                     : " (soil fields exist only in scenes with soil)");
+    }
+    set_paths(o, path);
+    *out = o;
+    return 0;
+}
+
+int sph_output_open(struct sim *s, const char *path, const char *config_yaml, const char *fields)
+{
+    const char *fn = "sph_output_open";
+    struct sph_output *o = NULL;
+    int rc = output_new(s, fn, path, fields, &o);
+    if (rc) return rc;
+    /* a folder of its own (a link planted at its name is removed, never followed), emptied of
+     * the frames a killed run left, and no half-combined file of one */
+    errno = 0;
+    if (file_real_dir(o->dir) || output_folder_prune(o->dir, 0) || remove_stale_combine(o)) {
+        rc = sim_error(s, SPH_EIO, "%s: cannot create the frames folder '%s'", fn, o->dir);
+    } else if (write_header(s, o, config_yaml)) {
+        rc = sim_error(s, SPH_EIO, "%s: cannot write the header of '%s'", fn, o->dir);
+    }
+    if (rc) {
+        free_output(o);
+        return rc;
+    }
+    s->out = o;
+    return 0;
 }
 
 int output_hdf5_write_frame(struct sim *s)
 {
     struct sph_output *o = s->out;
     if (!o) return sim_error(s, SPH_ESTATE, "sph_output_frame: no output is open");
-    struct sph_diag d;
-    sph_diagnostics(s, &d);
-    double row[N_DIAG] = { d.time, (double)d.step, d.dt, d.ekin, d.max_rho_err, d.max_speed, (double)d.n_particles };
-    int rc = write_frame_group(s, o);
-    for (size_t k = 0; k < N_DIAG && !rc; k++) rc = append_diag(o->diag[k], &diag_fields[k], o->nframes, row[k]);
-    if (!rc) rc = append_body_rows(s, o);
-    if (!rc && s->n_probe > 0) rc = append_probes(s, o, o->nframes);
+    errno = 0;
+    int rc = write_frame_file(s, o);
     if (!rc) probes_reset_mean(s);
-    if (!rc && s->n_gauge > 0) rc = append_gauges(s, o, o->nframes);
     if (!rc) rc = remember_frame(o, s->t, s->n);
-    if (!rc && H5Fflush(o->file, H5F_SCOPE_GLOBAL) < 0) rc = -1;
     if (!rc) rc = write_xdmf(o, 0);
-    if (rc) return sim_error(s, SPH_EIO, "sph_output_frame: writing frame %ld of '%s' failed", o->nframes, o->part);
+    if (rc) return sim_error(s, SPH_EIO, "sph_output_frame: writing frame %ld into '%s' failed", o->nframes, o->dir);
     return 0;
 }
 
@@ -693,22 +553,74 @@ int sph_output_close(struct sim *s, const char *status)
     struct sph_output *o = s->out;
     if (!o) return sim_error(s, SPH_ESTATE, "sph_output_close: no output is open");
     s->out = NULL;
-    write_str_attr(o->file, "status", status ? status : "completed");
-    for (size_t k = 0; k < N_DIAG; k++) { H5Dclose(o->diag[k]); o->diag[k] = 0; }
-    close_body_series(o);
-    for (int q = 0; q < PROBE_NQ; q++)
-        if (o->probe[q] > 0) { H5Dclose(o->probe[q]); o->probe[q] = 0; }
-    if (o->gauge > 0) { H5Dclose(o->gauge); o->gauge = 0; }
-    herr_t st = H5Fclose(o->file);
-    o->file = 0;
     int rc = 0;
-    if (st < 0) rc = sim_error(s, SPH_EIO, "sph_output_close: closing '%s' failed", o->part);
-    else if (rename(o->part, o->path))
-        rc = sim_error(s, SPH_EIO, "sph_output_close: cannot rename '%s' to '%s'", o->part, o->path);
+    errno = 0;
+    if (output_folder_combine(o->dir, o->nframes, o->path, status ? status : "completed"))
+        rc = sim_error(s, SPH_EIO, "sph_output_close: combining the frames of '%s' into '%s' failed (they stay "
+                       "there)", o->dir, o->path);
     else if (write_xdmf(o, 1))
         rc = sim_error(s, SPH_EIO, "sph_output_close: cannot rewrite the XDMF sidecar '%s'", o->xdmf);
+    else
+        output_folder_remove(o->dir);
     free_output(o);
     return rc;
+}
+
+/* Frame k of the folder if it is a finished frame file of a step <= step: its time and
+ * particle count, 1; else 0. */
+static int kept_frame(const struct sph_output *o, long k, long step, double *t, long *n)
+{
+    char path[1400], name[32];
+    if (output_folder_file(path, sizeof path, o->dir, k) || !file_is_regular(path)) return 0;
+    hid_t f = H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (f < 0) return 0;
+    snprintf(name, sizeof name, "frames/%06ld", k);
+    hid_t g = H5Gopen2(f, name, H5P_DEFAULT);
+    hid_t a1 = g >= 0 ? H5Aopen(g, "step", H5P_DEFAULT) : -1, a2 = g >= 0 ? H5Aopen(g, "time", H5P_DEFAULT) : -1;
+    hid_t ds = g >= 0 ? H5Dopen2(g, "x", H5P_DEFAULT) : -1;
+    long fstep = -1;
+    int ok = a1 >= 0 && a2 >= 0 && ds >= 0 && H5Aread(a1, H5T_NATIVE_LONG, &fstep) >= 0 &&
+             H5Aread(a2, H5T_NATIVE_DOUBLE, t) >= 0;
+    if (ok) {
+        hid_t sp = H5Dget_space(ds);
+        hssize_t np = H5Sget_simple_extent_npoints(sp);
+        H5Sclose(sp);
+        *n = (long)np;
+        ok = np >= 0 && fstep <= step;
+    }
+    if (ds >= 0) H5Dclose(ds);
+    if (a1 >= 0) H5Aclose(a1);
+    if (a2 >= 0) H5Aclose(a2);
+    if (g >= 0) H5Gclose(g);
+    H5Fclose(f);
+    return ok;
+}
+
+int sph_output_resume(struct sim *s, const char *path, const char *fields)
+{
+    const char *fn = "sph_output_resume";
+    if (!s->prepared) return sim_error(s, SPH_ESTATE, "%s: call sph_prepare (and sph_checkpoint_read) first", fn);
+    struct sph_output *o = NULL;
+    int rc = output_new(s, fn, path, fields, &o);
+    if (rc) return rc;
+    char header[1400];
+    /* only the folder and files a run left, not the targets of links planted at their names */
+    int ok = file_is_dir(o->dir) && !output_folder_file(header, sizeof header, o->dir, -1) &&
+             file_is_regular(header);
+    double t;
+    long n;
+    while (ok && kept_frame(o, o->nframes, s->step, &t, &n))
+        if (remember_frame(o, t, n)) ok = 0;
+    errno = 0;
+    if (ok && (output_folder_prune(o->dir, o->nframes) || remove_stale_combine(o))) ok = 0;
+    if (ok && write_xdmf(o, 0)) ok = 0;
+    if (!ok) {
+        free_output(o);
+        return sim_error(s, SPH_EIO, "%s: '%s' is not the frames folder of an scoursph output that can be continued",
+                         fn, o->dir);
+    }
+    s->out = o;
+    return 0;
 }
 
 int sph_output_detach(struct sim *s)

@@ -6,12 +6,12 @@
 
 struct sim;
 
-/* Close an open output without renaming it (used when a simulation is destroyed mid-run). */
+/* Let an open output go, its frames folder as it is (a simulation destroyed mid-run). */
 void output_hdf5_abort(struct sim *s);
 
-/* Append the current state as the next frame (sph_output_frame, api.c, refreshes the derived
- * fields first): particle fields, diagnostics, bodies, probes and gauges, then flush and
- * rewrite the XDMF sidecar. */
+/* Write the current state as the next frame file (sph_output_frame, api.c, refreshes the
+ * derived fields first): particle fields and the rows of the diagnostics, bodies, probes and
+ * gauges, then rewrite the XDMF sidecar. */
 int output_hdf5_write_frame(struct sim *s);
 
 #endif

@@ -112,9 +112,12 @@ int sph_diagnostics(struct sim *s, struct sph_diag *out);
 /* OpenMP threads used by the engine (<= 0 leaves the default). Returns the count in use. */
 int sph_set_threads(int n);
 
-/* HDF5 output: the file is written as path + ".part" (created anew: a symbolic link at that
- * name is removed, never followed) and renamed to path on close. An
- * XDMF sidecar (path with .xdmf) lists the frames for ParaView.  config_yaml is stored
+/* HDF5 output into the file `path`, written on close.  While the run goes on, its header and
+ * each frame are files of their own in the frames folder (path without its extension, with
+ * .frames; created anew: a symbolic link at that name is removed, never followed), each written
+ * whole and renamed into place, so a kill at any point keeps every finished frame readable
+ * there; close combines them into `path` and removes the folder.  An XDMF sidecar (path with
+ * .xdmf) lists the frames for ParaView.  config_yaml is stored
  * verbatim as the root attribute `config`; fields is a space-separated subset of
  * "vx vy rho p" and, in soil scenes, "sxx syy szz sxy gamma_max" and, in seepage scenes,
  * "porosity" (x y type id are always written), NULL or "" for all (the soil fields only in soil
@@ -144,11 +147,12 @@ int sph_set_gauges(struct sim *s, int n, const double *xyy);
 int sph_gauge_level(struct sim *s, int k, double *level);
 int sph_output_frame(struct sim *s);
 int sph_output_close(struct sim *s, const char *status);
-/* Continue the output of a run that stopped (after sph_checkpoint_read): reopen path + ".part",
- * drop the frames of steps after the current step and append from there. */
+/* Continue the output of a run that stopped (after sph_checkpoint_read): keep the frame files
+ * of its frames folder up to the current step, remove the later ones and any temporary file,
+ * and append from there. */
 int sph_output_resume(struct sim *s, const char *path, const char *fields);
-/* Close the output as it is, keeping path + ".part" (not renamed, no status): a run that is
- * interrupted and will be resumed from its checkpoint. */
+/* Close the output as it is, keeping its frames folder (not combined, no status): a run that
+ * is interrupted and will be resumed from its checkpoint. */
 int sph_output_detach(struct sim *s);
 
 /* Restart checkpoints (checkpoint.c): the full state (every allocated per-particle array,

@@ -165,3 +165,30 @@ def h5_frames(h5):
     with h5py.File(h5, "r") as f:
         return ({k: {d: f["frames"][k][d][...].tobytes() for d in f["frames"][k]} for k in f["frames"]},
                 {k: f["diagnostics"][k][...].tolist() for k in f["diagnostics"]})
+
+
+def run_state(sim):
+    """Every allocated particle field (copied), time, steps, dt limit and diagnostics of a
+    simulation, to compare runs bitwise (assert_bitwise)."""
+    from scoursph.engine.simulation import F64_FIELDS, I32_FIELDS
+
+    out = {}
+    for k in F64_FIELDS + I32_FIELDS:
+        try:
+            out[k] = sim.field(k).copy()
+        except KeyError:
+            continue
+    out.update(time=sim.time, steps=sim.steps, dt_limit=sim.dt_limit, diag=sim.diagnostics())
+    return out
+
+
+def assert_bitwise(a, b):
+    """Two run_state results are equal bit for bit."""
+    import numpy as np
+
+    assert a.keys() == b.keys()
+    for k in a:
+        if isinstance(a[k], np.ndarray):
+            assert a[k].tobytes() == b[k].tobytes(), f"{k} differs"
+        else:
+            assert a[k] == b[k], f"{k}: {a[k]} != {b[k]}"

@@ -446,12 +446,12 @@ static void test_dambreak(const char *dir)
     struct sim *s = dambreak_sim(1);
     int ok = s && dambreak_run(s, dir, &d) == 0;
     snprintf(path, sizeof path, "%s/dam.h5", dir);
-    snprintf(part, sizeof part, "%s/dam.h5.part", dir);
+    snprintf(part, sizeof part, "%s/dam.frames", dir);
     snprintf(xdmf, sizeof xdmf, "%s/dam.xdmf", dir);
     long nfr = h5_frames(path, status, sizeof status);
     CHECK(nfr == 5 && strcmp(status, "completed") == 0, "dam break: %s has %ld frames, status '%s'", path, nfr,
           status);
-    CHECK(!file_exists(part) && file_exists(xdmf), "dam break: .part left behind or .xdmf missing");
+    CHECK(!file_exists(part) && file_exists(xdmf), "dam break: frames folder left behind or .xdmf missing");
     /* the same run on one thread: gather loops make the result independent of the thread count */
     sph_set_threads(1);
     struct sph_diag d1;
@@ -557,7 +557,9 @@ static void test_errors(const char *dir)
     CHECK(sph_output_open(s, path, "", NULL) == 0, "errors: output open failed: %s", sph_errmsg(s));
     CHECK(sph_output_open(s, path, "", NULL) == SPH_ESTATE, "errors: second output open is not SPH_ESTATE");
     sph_destroy(s);
-    snprintf(path, sizeof path, "%s/abandoned.h5.part", dir);
+    snprintf(path, sizeof path, "%s/abandoned.frames/header.h5", dir);
+    remove(path);
+    snprintf(path, sizeof path, "%s/abandoned.frames", dir);
     remove(path);
 }
 

@@ -258,8 +258,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = ap.add_subparsers(dest="command", required=True)
 
     r = sub.add_parser("run", help="run one scene config, writing HDF5 + XDMF output",
-                       description="Run a scene config. Output: DIR/<name>.h5 (DIR/<name>.h5.part while "
-                                   "running) and DIR/<name>.xdmf; DIR defaults to results/<name>.")
+                       description="Run a scene config. Output: DIR/<name>.h5 (while running, a file per "
+                                   "frame in DIR/<name>.frames/, combined on close) and DIR/<name>.xdmf; DIR "
+                                   "defaults to results/<name>.")
     r.add_argument("config", metavar="CONFIG", help="scene YAML (schema: python/scoursph/schemas/scene.schema.yaml)")
     r.add_argument("--out", metavar="DIR", help="output directory (default results/<name>)")
     r.add_argument("--set", metavar="KEY=VALUE", nargs="+", action="extend",

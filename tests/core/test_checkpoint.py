@@ -13,31 +13,10 @@ import yaml
 
 import scoursph
 from scoursph.errors import ConfigError
-from scoursph.engine.simulation import F64_FIELDS, I32_FIELDS
 
-from scenes import DAM_BREAK_YAML, REPO, h5_frames as frames
+from scenes import DAM_BREAK_YAML, REPO, assert_bitwise, h5_frames as frames, run_state as state
 
 GRANULAR = REPO / "config" / "validation" / "granular_collapse.yaml"
-
-
-def state(sim):
-    out = {}
-    for k in F64_FIELDS + I32_FIELDS:
-        try:
-            out[k] = sim.field(k).copy()
-        except KeyError:
-            continue
-    out.update(time=sim.time, steps=sim.steps, dt_limit=sim.dt_limit, diag=sim.diagnostics())
-    return out
-
-
-def assert_bitwise(a, b):
-    assert a.keys() == b.keys()
-    for k in a:
-        if isinstance(a[k], np.ndarray):
-            assert a[k].tobytes() == b[k].tobytes(), f"{k} differs"
-        else:
-            assert a[k] == b[k], f"{k}: {a[k]} != {b[k]}"
 
 
 class Stop(Exception):
@@ -65,7 +44,7 @@ def test_resumed_run_is_bitwise_identical(tmp_path, config, over, every, stop):
     with pytest.raises(Stop):
         first.run(out=tmp_path / "cut", checkpoint_every=every, progress=stop_after(stop))
     ckpt = tmp_path / "cut" / f"{name}.ckpt"
-    assert ckpt.exists() and (tmp_path / "cut" / f"{name}.h5.part").exists()
+    assert ckpt.exists() and (tmp_path / "cut" / f"{name}.frames").is_dir()
     del first
     again = scoursph.Simulation(config, over)
     again.run(out=tmp_path / "cut", checkpoint_every=every, resume=True)
@@ -121,7 +100,7 @@ def test_cli_resume_after_sigkill(tmp_path):
         time.sleep(0.005)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
-    if not (tmp_path / "cut" / "dam_break.h5.part").exists():
+    if not (tmp_path / "cut" / "dam_break.frames").exists():
         pytest.skip("the run finished before it could be killed")
     r = subprocess.run(args + ["--out", tmp_path / "cut", "--resume", "--summary", tmp_path / "s.json"],
                        capture_output=True, text=True, env=env, timeout=300)
@@ -130,15 +109,23 @@ def test_cli_resume_after_sigkill(tmp_path):
     assert frames(tmp_path / "ref" / "dam_break.h5") == frames(tmp_path / "cut" / "dam_break.h5")
 
 
-def test_unreadable_output_starts_afresh(tmp_path):
-    """A checkpoint whose .part output cannot be reopened (torn by the kill) is not resumed:
-    the run starts again from t = 0 and completes."""
+@pytest.mark.parametrize("damage", ["header", "frame", "folder"])
+def test_output_without_the_checkpoints_frames_starts_afresh(tmp_path, damage):
+    """A checkpoint whose frames folder lacks what it needs (an unreadable header, a frame file
+    before the checkpoint gone, no folder) is not resumed: the run starts again from t = 0 and
+    completes."""
+    import shutil
     over = ["particles.spacing=0.06", "time.end=0.05", "output.interval=0.01"]
     first = scoursph.Simulation(DAM_BREAK_YAML, over)
     with pytest.raises(Stop):
         first.run(out=tmp_path, checkpoint_every=20, progress=stop_after(50))
-    part = tmp_path / "dam_break.h5.part"
-    part.write_bytes(b"not an HDF5 file")
+    folder = tmp_path / "dam_break.frames"
+    if damage == "header":
+        (folder / "header.h5").write_bytes(b"not an HDF5 file")
+    elif damage == "frame":
+        (folder / "000001.h5").unlink()
+    else:
+        shutil.rmtree(folder)
     again = scoursph.Simulation(DAM_BREAK_YAML, over)
     assert not again.can_resume(tmp_path)
     again.run(out=tmp_path, checkpoint_every=20, resume=True)
@@ -309,13 +296,14 @@ def test_both_checkpoints_bad_exits_naming_them_and_the_way_out(tmp_path, restor
     ckpt, prev = _cut(tmp_path)
     ckpt.write_bytes(ckpt.read_bytes()[:1000])
     prev.write_bytes(b"")
-    before = {p.name: p.read_bytes() for p in tmp_path.iterdir()}
+    files = lambda: {p.relative_to(tmp_path): p.read_bytes() for p in tmp_path.rglob("*") if p.is_file()}  # noqa: E731
+    before = files()
     r = _resume_cli(tmp_path, "--resume")
     assert r.returncode == 1, r.stderr
     assert "Traceback" not in r.stderr and "config error" not in r.stderr
     assert f"the checkpoint {ckpt} is truncated" in r.stderr and f"the checkpoint {prev} is truncated" in r.stderr
     assert "run without --resume" in r.stderr
-    assert {p.name: p.read_bytes() for p in tmp_path.iterdir()} == before
+    assert files() == before
     r = _resume_cli(tmp_path)
     assert r.returncode == 0, r.stderr
     assert scoursph.open_run(tmp_path / "dam_break.h5").complete
@@ -323,12 +311,11 @@ def test_both_checkpoints_bad_exits_naming_them_and_the_way_out(tmp_path, restor
 
 
 def test_output_that_cannot_be_continued_names_the_way_out(tmp_path, restore_threads):
-    """A .part that opens but cannot be continued (here its diagnostics are gone) stops --resume
-    with exit 1 and says how to start afresh, instead of a bare engine message."""
-    import h5py
+    """A frame file before the checkpoint that is there but cannot be read stops --resume with
+    exit 1 and says how to start afresh, instead of a bare engine message."""
     _cut(tmp_path)
-    with h5py.File(tmp_path / "dam_break.h5.part", "r+") as f:
-        del f["diagnostics/ekin"]
+    (tmp_path / "dam_break.frames" / "000001.h5").write_bytes(b"\x89HDF\r\n\x1a\n" + bytes(100))
     r = _resume_cli(tmp_path, "--resume")
     assert r.returncode == 1, r.stderr
-    assert "not an scoursph output that can be continued" in r.stderr and "run without --resume" in r.stderr
+    assert "not the frames folder of an scoursph output that can be continued" in r.stderr
+    assert "run without --resume" in r.stderr and "Traceback" not in r.stderr

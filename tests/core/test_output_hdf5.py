@@ -1,5 +1,6 @@
 """HDF5 + XDMF output (core/output_hdf5.c, Simulation.run) and the reader (reader.py)."""
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -146,26 +147,56 @@ KILL_SCRIPT = textwrap.dedent("""
 
 
 def test_killed_run_keeps_finished_frames(tmp_path):
-    """A run killed with SIGKILL leaves tank.h5.part, every finished frame readable (the file
-    is written in the v1.8 format: the newest format's file-consistency flag stays set when the
-    writer dies and HDF5 then refuses the file), and an XDMF sidecar that points at the .part."""
+    """A run killed with SIGKILL leaves its frames folder tank.frames: a header and a file per
+    finished frame, each readable (written whole, then renamed), read by open_run as the file
+    they would be combined into, and an XDMF sidecar that points into them."""
     script = tmp_path / "killme.py"
     script.write_text(KILL_SCRIPT.format(tests=str(REPO / "tests")))
     out = tmp_path / "out"
     proc = subprocess.run([sys.executable, str(script), str(out)], capture_output=True, text=True, timeout=60)
     assert proc.returncode == -signal.SIGKILL, proc.stderr
-    part = out / "tank.h5.part"
-    assert part.exists() and not (out / "tank.h5").exists()
-    run = scoursph.open_run(part)
-    assert len(run) == 3
-    assert run.times == pytest.approx([0.0, 0.01, 0.02], abs=1e-12)
-    assert not run.complete and "status" not in run.attrs
-    for fr in run.frames():
-        assert np.all(np.isfinite(fr["x"].values)) and fr.sizes["particle"] > 0
-    assert len(run.diagnostics()["time"]) == 3
+    folder = out / "tank.frames"
+    assert folder.is_dir() and not (out / "tank.h5").exists()
+    assert sorted(p.name for p in folder.iterdir()) == ["000000.h5", "000001.h5", "000002.h5", "header.h5"]
+    for run in (scoursph.open_run(out), scoursph.open_run(out / "tank.h5"), scoursph.open_run(folder)):
+        assert run.path == folder and len(run) == 3
+        assert run.times == pytest.approx([0.0, 0.01, 0.02], abs=1e-12)
+        assert not run.complete and "status" not in run.attrs
+        for fr in run.frames():
+            assert np.all(np.isfinite(fr["x"].values)) and fr.sizes["particle"] > 0
+        assert len(run.diagnostics()["time"]) == 3
     xdmf = ET.parse(out / "tank.xdmf").getroot()
     items = [d.text.strip() for d in xdmf.iter("DataItem")]
-    assert items and all(t.startswith("tank.h5.part:/frames/") for t in items)
+    assert items and all(re.fullmatch(r"tank\.frames/00000[0-2]\.h5:/frames/00000[0-2]/\w+", t) for t in items)
+    for t in items:
+        fname, dpath = t.split(":")
+        with h5py.File(out / fname, "r") as f:
+            assert dpath in f
+
+
+def test_frames_folder_reads_as_the_file_it_is_combined_into(tmp_path):
+    """open_run of a stopped run's frames folder gives the frames, diagnostics, probes and
+    gauges (datasets and their labels) that the combined file of the same frames holds."""
+    cfg = yaml.safe_load((REPO / "config" / "validation" / "seepage_darcy.yaml").read_text())
+    cfg.update(particles=dict(spacing=0.02, h_factor=1.2), time=dict(end=0.02), output=dict(interval=0.005))
+    ref = scoursph.open_run(scoursph.Simulation(cfg).run(out=tmp_path / "ref"))
+
+    def stop(st):
+        if st["steps"] >= 40:
+            raise KeyboardInterrupt
+    with pytest.raises(KeyboardInterrupt):
+        scoursph.Simulation(cfg).run(out=tmp_path / "cut", checkpoint_every=20, progress=stop)
+    run = scoursph.open_run(tmp_path / "cut")
+    assert run.path == tmp_path / "cut" / "seepage_darcy.frames" and 0 < len(run) < len(ref)
+    n = len(run)
+    assert run.attrs == {k: v for k, v in ref.attrs.items() if k != "status"}
+    for k in range(n):
+        a, b = run.frame(k), ref.frame(k)
+        assert a.identical(b), k
+    for get in ("diagnostics", "probes", "gauges"):
+        a, b = getattr(run, get)(), getattr(ref, get)().isel(time=slice(0, n))
+        a.attrs.pop("path", None), b.attrs.pop("path", None)
+        assert a.identical(b), get
 
 
 def unstable_scene():

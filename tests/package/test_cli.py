@@ -43,7 +43,7 @@ def test_run_writes_output_and_summary(tank_yaml, tmp_path):
     assert "steps:" in r.stdout and "particle-steps/s:" in r.stdout
     run = scoursph.open_run(h5)
     assert run.complete and run.times[-1] == pytest.approx(0.05)
-    assert (out / "tank.xdmf").exists() and not (out / "tank.h5.part").exists()
+    assert (out / "tank.xdmf").exists() and not (out / "tank.frames").exists()
 
 
 def test_config_error_exits_2(tank_yaml, tmp_path):

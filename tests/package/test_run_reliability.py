@@ -32,14 +32,14 @@ def scoursph_run(*args, over=SMALL, wait=True):
 # -- a second writer ---------------------------------------------------------------------
 def test_second_run_into_a_busy_output_is_refused_and_the_first_completes(tmp_path):
     """The second run is refused (exit 1, naming the directory and the first run's pid) before
-    it opens any file: the first run's .part is not truncated and it ends readable and
+    it opens any file: the first run's frames are not touched and it ends readable and
     completed."""
     out = tmp_path / "o"
     first = scoursph_run("--out", out, "--checkpoint-every", "50",
                          over=["particles.spacing=0.02", "time.end=0.4", "output.interval=0.02"], wait=False)
-    part = out / "dam_break.h5.part"
+    first_frame = out / "dam_break.frames" / "000000.h5"
     deadline = time.time() + 60
-    while not part.exists() and time.time() < deadline and first.poll() is None:
+    while not first_frame.exists() and time.time() < deadline and first.poll() is None:
         time.sleep(0.01)
     assert first.poll() is None, "the first run ended before the second could start"
     second = scoursph_run("--out", out, "--resume", "--summary", out / "run.json",
@@ -61,7 +61,9 @@ def test_held_lock_leaves_every_file_untouched(tmp_path):
     """Under a held lock the refused run truncates, renames and writes nothing."""
     out = tmp_path / "o"
     out.mkdir()
-    files = {n: f"{n} of the first run".encode() for n in ("dam_break.h5.part", "dam_break.xdmf", "dam_break.ckpt")}
+    (out / "dam_break.frames").mkdir()
+    files = {n: f"{n} of the first run".encode()
+             for n in ("dam_break.frames/header.h5", "dam_break.frames/000000.h5", "dam_break.xdmf", "dam_break.ckpt")}
     for n, b in files.items():
         (out / n).write_bytes(b)
     with open(out / "dam_break.lock", "a+") as lock:
@@ -71,7 +73,9 @@ def test_held_lock_leaves_every_file_untouched(tmp_path):
         r = scoursph_run("--out", out, "--resume", "--checkpoint-every", "20")
     assert r.returncode == 1 and "pid 4242 on somehost" in r.stderr, r.stderr
     assert {n: (out / n).read_bytes() for n in files} == files
-    assert sorted(p.name for p in out.iterdir()) == sorted([*files, "dam_break.lock"])
+    assert sorted(p.name for p in out.iterdir()) == ["dam_break.ckpt", "dam_break.frames", "dam_break.lock",
+                                                     "dam_break.xdmf"]
+    assert sorted(p.name for p in (out / "dam_break.frames").iterdir()) == ["000000.h5", "header.h5"]
 
 
 def test_stale_lock_file_of_a_killed_run_does_not_block(tmp_path):
@@ -106,12 +110,12 @@ def _stop_at(step):
 
 
 def test_measure_refuses_an_output_that_is_not_finished(tmp_path):
-    """A killed run's .part (no status), an interrupted one and an output another process
-    still writes are refused with the reason; a completed one is measured."""
+    """A stopped run's frames folder (no status), an interrupted one and an unreadable output
+    are refused with the reason; a completed one is measured."""
     sim = scoursph.Simulation(DAM_BREAK_YAML, SMALL)
     with pytest.raises(Stop):
         sim.run(out=tmp_path / "killed", checkpoint_every=20, progress=_stop_at(60))
-    with pytest.raises(OutputNotFinished, match=r"dam_break\.h5\.part.*not a finished run.*no status"):
+    with pytest.raises(OutputNotFinished, match=r"dam_break\.frames is not a finished run.*no status"):
         _measure(tmp_path / "killed" / "dam_break.h5", _summary(tmp_path / "s.json"))
 
     sim = scoursph.Simulation(DAM_BREAK_YAML, SMALL)
@@ -158,34 +162,45 @@ runpy.run_path({str(REPO / 'workflow' / 'scripts' / 'measure.py')!r}, init_globa
 
 # -- symbolic links at the names of temporary files -------------------------------------------
 def test_symlinks_at_temporary_names_are_not_followed(tmp_path):
-    """Links planted at <name>.h5.part, <name>.ckpt.tmp, <name>.xdmf.tmp and the summary's
-    .tmp are replaced, not followed: their targets keep their bytes and the run completes."""
-    out = tmp_path / "o"
-    out.mkdir()
+    """Links planted at the frames folder's name, at <name>.h5.tmp, <name>.ckpt.tmp,
+    <name>.xdmf.tmp and the summary's .tmp, and inside a frames folder at the names of its
+    temporary and frame files, are replaced, not followed: their targets keep their bytes and
+    the run completes."""
     victims = {}
-    for name in ("dam_break.h5.part", "dam_break.ckpt.tmp", "dam_break.xdmf.tmp", "run.json.tmp"):
-        victim = tmp_path / f"victim_{name}"
+
+    def plant(link, name):
+        victim = tmp_path / f"victim_{name.replace('/', '_')}"
         victim.write_bytes(b"precious " + name.encode())
-        (out / name).symlink_to(victim)
+        link.symlink_to(victim)
         victims[victim] = victim.read_bytes()
-    r = scoursph_run("--out", out, "--checkpoint-every", "20", "--summary", out / "run.json")
-    assert r.returncode == 0, r.stderr
+
+    for name in ("dam_break.frames", "dam_break.h5.tmp", "dam_break.ckpt.tmp", "dam_break.xdmf.tmp", "run.json.tmp"):
+        (tmp_path / "o").mkdir(exist_ok=True)
+        plant(tmp_path / "o" / name, name)
+    inside = tmp_path / "p" / "dam_break.frames"
+    inside.mkdir(parents=True)
+    for name in ("header.h5.tmp", "000000.h5.tmp", "000001.h5", "header.h5"):
+        plant(inside / name, name)
+    for out in (tmp_path / "o", tmp_path / "p"):
+        r = scoursph_run("--out", out, "--checkpoint-every", "20", "--summary", out / "run.json")
+        assert r.returncode == 0, r.stderr
+        assert open_finished(out / "dam_break.h5").complete
+        assert json.loads((out / "run.json").read_text())["status"] == "completed"
     assert {v: v.read_bytes() for v in victims} == victims
-    assert open_finished(out / "dam_break.h5").complete
-    assert json.loads((out / "run.json").read_text())["status"] == "completed"
 
 
-def test_resume_does_not_open_a_symlinked_part(tmp_path):
-    """A .part that is a link is not reopened for appending (its target is left alone)."""
+def test_resume_does_not_open_a_symlinked_frames_folder(tmp_path):
+    """A frames folder that is a link is not continued (its target is left alone)."""
     sim = scoursph.Simulation(DAM_BREAK_YAML, SMALL)
     with pytest.raises(Stop):
         sim.run(out=tmp_path, checkpoint_every=20, progress=_stop_at(60))
-    part = tmp_path / "dam_break.h5.part"
-    victim = tmp_path / "elsewhere.h5"
-    part.rename(victim)
-    part.symlink_to(victim)
-    before = victim.read_bytes()
+    folder = tmp_path / "dam_break.frames"
+    victim = tmp_path / "elsewhere"
+    folder.rename(victim)
+    folder.symlink_to(victim)
+    before = {p.name: p.read_bytes() for p in victim.iterdir()}
     again = scoursph.Simulation(DAM_BREAK_YAML, SMALL)
     assert not again.can_resume(tmp_path)
     again.run(out=tmp_path, checkpoint_every=20, resume=True)
-    assert again.resumed_from_step is None and victim.read_bytes() == before
+    assert again.resumed_from_step is None and {p.name: p.read_bytes() for p in victim.iterdir()} == before
+

@@ -33,7 +33,7 @@ def test_killed_simulate_resumes_from_its_checkpoint(need_snakemake, tmp_path):
         time.sleep(0.01)
     os.killpg(proc.pid, signal.SIGKILL)
     proc.wait()
-    if not (work / "results" / "cases" / "one" / "one.h5.part").exists():
+    if not (work / "results" / "cases" / "one" / "one.frames").exists():
         pytest.skip("the case finished before it could be killed")
     assert snakemake(work, cfg, "--unlock").returncode == 0
     r = snakemake(work, cfg, "--rerun-incomplete")

@@ -1,7 +1,10 @@
-"""Read a run's HDF5 output into xarray."""
+"""Read a run's HDF5 output into xarray: the output file of a closed run, or the frames folder
+of one that is still running or was killed."""
 from __future__ import annotations
 
+import io
 import os
+from contextlib import contextmanager
 from pathlib import Path
 
 import h5py
@@ -46,24 +49,93 @@ def _attrs(obj) -> dict:
     return out
 
 
+FRAME_HEADER = "header.h5"  # the frames folder's header file (core/output_folder.c)
+
+
+def frame_files(folder: Path) -> list[Path]:
+    """The finished frame files of a frames folder (000000.h5, 000001.h5, ...), in order;
+    temporaries (*.tmp) are not among them."""
+    return sorted(p for p in Path(folder).glob("*.h5") if p.stem.isdigit())
+
+
+def _is_frames_folder(p: Path) -> bool:
+    return p.is_dir() and (p / FRAME_HEADER).is_file()
+
+
+def _locate(p: Path) -> Path:
+    """The output ``p`` names: an output file or a frames folder; in a directory of outputs,
+    its first .h5, else its first frames folder; for a <name>.h5 not written yet, its frames
+    folder <name>.frames."""
+    if _is_frames_folder(p):
+        return p
+    if p.is_dir():
+        found = sorted(p.glob("*.h5")) or sorted(q for q in p.glob("*.frames") if _is_frames_folder(q))
+        if not found:
+            raise FileNotFoundError(f"no .h5 output or frames folder in {p}")
+        return found[0]
+    if not p.exists() and _is_frames_folder(p.with_suffix(".frames")):
+        return p.with_suffix(".frames")
+    return p
+
+
+def _folder_view(folder: Path) -> h5py.File:
+    """An in-memory HDF5 file holding what the output file combined from a frames folder holds
+    besides the particle fields (core/output_folder.c): the header's attributes and objects, a
+    /frames/<k> group with the time and step of each finished frame, and every series, each
+    frame file's row of it (its datasets outside /frames) stacked in frame order."""
+    view = h5py.File(io.BytesIO(), "w")
+    with h5py.File(folder / FRAME_HEADER, "r") as h:
+        for k, v in h.attrs.items():
+            view.attrs[k] = v
+        for name in h:
+            h.copy(h[name], view, name=name)
+    view.create_group("frames")
+    view.require_group("diagnostics")
+    rows, labels = {}, {}
+
+    def collect(path, obj):
+        if isinstance(obj, h5py.Dataset) and not path.startswith("frames/"):
+            rows.setdefault(path, []).append(obj[...])
+            labels.setdefault(path, dict(obj.attrs))
+
+    for fp in frame_files(folder):
+        with h5py.File(fp, "r") as f:
+            view["frames"].create_group(fp.stem).attrs.update(f["frames"][fp.stem].attrs)
+            f.visititems(collect)
+    for path, r in rows.items():
+        view.create_dataset(path, data=np.concatenate(r)).attrs.update(labels[path])
+    return view
+
+
 class Run:
-    """An scoursph HDF5 output (complete, or the .part file of a run that was killed)."""
+    """An scoursph output: the HDF5 file of a closed run (status completed, unstable: ... or
+    interrupted), or the frames folder of a run that is going on or was killed (no status),
+    read as the file it would be combined into."""
 
     def __init__(self, path: str | os.PathLike):
-        p = Path(path)
-        if p.is_dir():
-            found = sorted(p.glob("*.h5")) or sorted(p.glob("*.h5.part"))
-            if not found:
-                raise FileNotFoundError(f"no .h5 output in {p}")
-            p = found[0]
-        if not p.exists() and Path(str(p) + ".part").exists():
-            p = Path(str(p) + ".part")
-        self.path = p
-        with h5py.File(p, "r") as f:
+        self.path = _locate(Path(path))
+        self._view = _folder_view(self.path) if self.path.is_dir() else None
+        with self._file() as f:
             self.attrs = _attrs(f)
             self.frame_names = sorted(f["frames"].keys())
             self.times = np.array([f["frames"][k].attrs["time"] for k in self.frame_names])
         self.config = yaml.safe_load(self.attrs.get("config", "")) or {}
+
+    @contextmanager
+    def _file(self):
+        """The output's root: the file, or a frames folder's view (its frames without data)."""
+        if self._view is not None:
+            yield self._view
+        else:
+            with h5py.File(self.path, "r") as f:
+                yield f
+
+    @contextmanager
+    def _frame_group(self, name: str):
+        """The group /frames/<name> with the frame's particle fields."""
+        path = self.path / f"{name}.h5" if self._view is not None else self.path
+        with h5py.File(path, "r") as f:
+            yield f["frames"][name]
 
     @property
     def complete(self) -> bool:
@@ -74,9 +146,7 @@ class Run:
 
     def frame(self, k: int) -> xr.Dataset:
         """Frame k (negative counts from the end), particles sorted by id."""
-        name = self.frame_names[k]
-        with h5py.File(self.path, "r") as f:
-            g = f["frames"][name]
+        with self._frame_group(self.frame_names[k]) as g:
             ids = g["id"][...]
             order = np.argsort(ids, kind="stable")
             data = {}
@@ -94,7 +164,7 @@ class Run:
             yield self.frame(k)
 
     def diagnostics(self) -> xr.Dataset:
-        with h5py.File(self.path, "r") as f:
+        with self._file() as f:
             g = f["diagnostics"]
             t = g["time"][...]
             data = {k: xr.Variable(("time",), g[k][...], attrs=_attrs(g[k])) for k in g if k != "time"}
@@ -107,7 +177,7 @@ class Run:
         """Contact force, mean contact pressure and displacement of every rigid body at every
         frame, over (time, body), with each body's width [m] and velocity [m s-1] as
         variables; None when the run has no body."""
-        with h5py.File(self.path, "r") as f:
+        with self._file() as f:
             if "bodies" not in f:
                 return None
             names = sorted(f["bodies"].keys(), key=lambda nm: int(f["bodies"][nm].attrs["number"]))
@@ -128,7 +198,7 @@ class Run:
         attribute ``sampling`` says whether a frame holds the values at its time or their time mean
         since the previous frame (output.probe_average)."""
         names = [q["name"] for q in self.config.get("probes", [])]
-        with h5py.File(self.path, "r") as f:
+        with self._file() as f:
             if "probes" not in f:
                 raise KeyError(f"{self.path} has no probes (the config lists none)")
             g = f["probes"]
@@ -147,7 +217,7 @@ class Run:
         """The water-level gauges' time series as a (time, gauge) dataset: level [m], with
         coordinates gauge (names from the config), x, y_lo, y_hi."""
         names = [q["name"] for q in self.config.get("gauges", [])]
-        with h5py.File(self.path, "r") as f:
+        with self._file() as f:
             if "gauges" not in f:
                 raise KeyError(f"{self.path} has no gauges (the config lists none)")
             g = f["gauges"]
@@ -170,7 +240,8 @@ class Run:
 
 
 def open_run(path: str | os.PathLike) -> Run:
-    """Open a run's output (the .h5 file, its directory, or a killed run's .h5.part)."""
+    """Open a run's output (the .h5 file, its directory, or the frames folder <name>.frames of a
+    run that is going on or was killed)."""
     return Run(path)
 
 
@@ -187,8 +258,8 @@ def _finished(status: str | None) -> bool:
 
 def open_finished(path: str | os.PathLike) -> Run:
     """Open a run's output for measuring: like :func:`open_run`, but an output its run has not
-    closed (a .part, status 'interrupted', a file another process still writes, an unreadable
-    file) raises OutputNotFinished naming the file and the reason."""
+    closed (a frames folder, status 'interrupted', an unreadable file) raises OutputNotFinished
+    naming it and the reason."""
     try:
         run = Run(path)
     except (OSError, KeyError) as e:

@@ -16,7 +16,7 @@ from ..errors import ConfigError, ScourSphError, SimulationUnstable
 from ..scene.builder import body_specs, build_scene, engine_key, flow_specs, open_specs
 from ..scene.config import config_hash, dump_config, load_config, resolve_config, section
 from .outdir import OutputLock
-from .reader import BODY_SERIES, bodies_dataset
+from .reader import BODY_SERIES, FRAME_HEADER, bodies_dataset, frame_files
 
 ffi, lib = _core.ffi, _core.lib
 
@@ -58,12 +58,14 @@ def set_threads(n: int | None) -> int:
     return int(lib.sph_set_threads(int(n) if n else 0))
 
 
-def _readable_output(path: Path) -> bool:
-    """Whether an output left by a stopped run can be reopened (else the run starts afresh)."""
+def _readable_h5(path: Path) -> bool:
+    """Whether ``path`` is a regular file (not a link) that HDF5 opens."""
     import h5py
+    if path.is_symlink() or not path.is_file():
+        return False
     try:
-        with h5py.File(path, "r") as f:
-            return "frames" in f and "diagnostics" in f
+        with h5py.File(path, "r"):
+            return True
     except OSError:
         return False
 
@@ -73,13 +75,6 @@ class CheckpointUnusable(ScourSphError):
 
 
 ANOTHER_CONFIG = "was written by another config"
-
-
-def _status(path: Path) -> str:
-    import h5py
-    with h5py.File(path, "r") as f:
-        st = f.attrs.get("status", b"")
-    return st.decode() if isinstance(st, bytes) else str(st)
 
 
 class Simulation:
@@ -323,6 +318,11 @@ class Simulation:
         base = Path(out_dir) if out_dir is not None else Path("results") / self.config["name"]
         return base / f"{self.config['name']}.h5"
 
+    def frames_path(self, out_dir: str | os.PathLike | None = None) -> Path:
+        """The frames folder of a running output (<name>.frames: a header and a file per frame,
+        combined into <name>.h5 on close; core/output_folder.c)."""
+        return self.output_path(out_dir).with_suffix(".frames")
+
     def lock_path(self, out_dir: str | os.PathLike | None = None) -> Path:
         """The writer's lock file of the output directory: <name>.lock."""
         return self.output_path(out_dir).with_suffix(".lock")
@@ -386,7 +386,7 @@ class Simulation:
             return None, []
         raise CheckpointUnusable(
             "; ".join(notes) + ", and there is no other to resume from. To start afresh from t = 0, run "
-            f"without --resume (this replaces {self.output_path(out_dir)}.part and these checkpoints)")
+            f"without --resume (this replaces {self.frames_path(out_dir)} and these checkpoints)")
 
     def _remove_checkpoints(self, out_dir: str | os.PathLike | None) -> None:
         """Remove the checkpoints of the output in ``out_dir`` (and a temporary file a killed
@@ -433,8 +433,7 @@ class Simulation:
 
     def can_resume(self, out_dir: str | os.PathLike | None = None) -> bool:
         """Whether run(resume=True) would continue from a checkpoint: there is a usable one
-        (choose_checkpoint), and the output it belongs to (<name>.h5.part, or an interrupted
-        <name>.h5) can be reopened."""
+        (choose_checkpoint), and the frames folder it belongs to holds its frames."""
         try:
             return self._resume_point(out_dir) is not None
         except CheckpointUnusable:
@@ -443,31 +442,39 @@ class Simulation:
     def _resume_point(self, out_dir: str | os.PathLike | None) -> Path | None:
         """The checkpoint run(resume=True) continues from, None to start afresh."""
         ckpt, _ = self.choose_checkpoint(out_dir)
-        return ckpt if ckpt is not None and self._output_reopenable(out_dir) else None
+        if ckpt is None:
+            return None
+        frames = int(self.checkpoint_meta(ckpt).get("frames", 0))
+        return ckpt if self._output_continuable(out_dir, frames) else None
 
-    def _output_reopenable(self, out_dir: str | os.PathLike | None) -> bool:
-        path = self.output_path(out_dir)
-        part = Path(str(path) + ".part")
-        if part.is_symlink() or path.is_symlink():
-            return False  # not the file a run left: never reopened for appending
-        if part.exists():
-            return _readable_output(part)
-        return path.exists() and _readable_output(path) and _status(path) != "completed"
+    def _output_continuable(self, out_dir: str | os.PathLike | None, frames: int) -> bool:
+        """Whether the frames folder holds what a checkpoint taken after ``frames`` frames needs:
+        a folder (not a link) with a readable header and the files of those frames."""
+        folder = self.frames_path(out_dir)
+        if folder.is_symlink() or not folder.is_dir() or not _readable_h5(folder / FRAME_HEADER):
+            return False
+        return all((folder / f"{k:06d}.h5").is_file() for k in range(frames))
+
+    def _has_checkpoint(self, out_dir: str | os.PathLike | None) -> bool:
+        return self.checkpoint_path(out_dir).exists() or self.previous_checkpoint_path(out_dir).exists()
 
     def _open_output(self, path: Path, fields: str, resume: bool) -> int:
         """Open (or, resuming from a checkpoint, continue) the output; returns the frames
         written so far."""
-        part = Path(str(path) + ".part")
         start = self._resume_point(path.parent) if resume else None
         if start is not None:
-            if not part.exists():
-                os.replace(path, part)  # an interrupted run closed its output: continue it
             meta = self.read_checkpoint(start)
+            folder = self.frames_path(path.parent)
+            way_out = f"; to start afresh from t = 0, run without --resume (this replaces {folder} and the checkpoints)"
             try:
                 self._check(lib.sph_output_resume(self._sim, str(path).encode(), fields.encode()))
-            except ScourSphError as e:  # e.g. a .part torn by a kill in the middle of a frame write
-                raise ScourSphError(f"{e}; to start afresh from t = 0, run without --resume (this replaces "
-                                    f"{part} and the checkpoints)") from None
+            except ScourSphError as e:
+                raise ScourSphError(f"{e}{way_out}") from None
+            if len(frame_files(folder)) != int(meta["frames"]):  # a frame file before the checkpoint is damaged
+                lib.sph_output_detach(self._sim)
+                raise ScourSphError(f"sph_output_resume: '{folder}' is not the frames folder of an scoursph output "
+                                    f"that can be continued: the checkpoint follows frame {int(meta['frames']) - 1}, "
+                                    f"but not every frame file up to it can be read{way_out}")
             return int(meta["frames"])
         self._remove_checkpoints(path.parent)  # they belong to the output this start replaces
         self._check(lib.sph_output_open(self._sim, str(path).encode(), self._config_yaml().encode(),
@@ -491,10 +498,12 @@ class Simulation:
         ``checkpoint_every`` > 0 writes the full state to <name>.ckpt every that many steps
         (after the frames of that step), keeping the one before as <name>.ckpt.prev.
         ``resume`` continues from the newest sound checkpoint of this config when its output
-        can be reopened (can_resume, choose_checkpoint: a corrupt newest falls back to the
+        can be continued (can_resume, choose_checkpoint: a corrupt newest falls back to the
         previous), bitwise as if the run had not stopped, and starts afresh otherwise;
-        CheckpointUnusable when checkpoints exist but none can be read.  An interrupted run
-        keeps its checkpoints and its <name>.h5.part for that.  A start afresh and a finished
+        CheckpointUnusable when checkpoints exist but none can be read.  While running, the
+        frames go to the frames folder <name>.frames (frames_path), combined into <name>.h5 on
+        close; an interrupted run with checkpoints keeps them and the folder to resume from
+        (without, it closes <name>.h5 with status 'interrupted').  A start afresh and a finished
         run (completed or unstable) remove the checkpoints.
         """
         t_end = float(until if until is not None else self.config["time"]["end"])
@@ -549,8 +558,8 @@ class Simulation:
                 self._remove_checkpoints(out)
             raise
         except BaseException:
-            if write and every:
-                lib.sph_output_detach(self._sim)  # keep <name>.h5.part and the checkpoint to resume
+            if write and (every or self._has_checkpoint(out)):
+                lib.sph_output_detach(self._sim)  # keep the frames folder and the checkpoint to resume
             elif write:
                 lib.sph_output_close(self._sim, b"interrupted")
             raise

@@ -45,7 +45,7 @@ def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike 
     ax.set_ylim(bottom=0.9)
     ax.grid(True, alpha=0.3)
     if not run.complete:
-        ax.text(0.98, 0.03, f"run status: {run.attrs.get('status', 'incomplete (.part)')}",
+        ax.text(0.98, 0.03, f"run status: {run.attrs.get('status', 'not closed (frames folder)')}",
                 transform=ax.transAxes, ha="right", va="bottom", color="tab:red", fontsize=8)
     ax.legend(loc="upper left", fontsize=8)
     fig.tight_layout()
@@ -59,7 +59,7 @@ def plot_dambreak_front(run_path: str | os.PathLike, ref_csv: str | os.PathLike 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python -m scoursph.study.plots",
                                  description="Dam-break surge front against Martin & Moyce (1952).")
-    ap.add_argument("run", help="run output (.h5, .h5.part or its directory)")
+    ap.add_argument("run", help="run output (.h5, its frames folder or its directory)")
     ap.add_argument("out_png", help="figure to write")
     ap.add_argument("--ref", metavar="REF_CSV", help="reference CSV with columns T,Z "
                     f"(default: the packaged {reference.DAM_BREAK_FRONT})")
