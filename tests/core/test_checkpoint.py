@@ -296,7 +296,8 @@ def test_both_checkpoints_bad_exits_naming_them_and_the_way_out(tmp_path, restor
     ckpt, prev = _cut(tmp_path)
     ckpt.write_bytes(ckpt.read_bytes()[:1000])
     prev.write_bytes(b"")
-    files = lambda: {p.relative_to(tmp_path): p.read_bytes() for p in tmp_path.rglob("*") if p.is_file()}  # noqa: E731
+    def files():
+        return {p.relative_to(tmp_path): p.read_bytes() for p in tmp_path.rglob("*") if p.is_file()}
     before = files()
     r = _resume_cli(tmp_path, "--resume")
     assert r.returncode == 1, r.stderr

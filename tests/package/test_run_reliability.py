@@ -4,10 +4,14 @@ measurements of outputs that are not finished."""
 import fcntl
 import json
 import os
+import re
+import shutil
+import signal
 import subprocess
 import sys
 import time
 
+import numpy as np
 import pytest
 import yaml
 
@@ -15,7 +19,7 @@ import scoursph
 from scoursph.engine.reader import OutputNotFinished, open_finished
 from scoursph.study.reduce import measure_case
 
-from scenes import DAM_BREAK_YAML, REPO
+from scenes import DAM_BREAK_YAML, REPO, assert_bitwise, run_state
 
 SMALL = ["particles.spacing=0.04", "time.end=0.05", "output.interval=0.01"]
 
@@ -204,3 +208,140 @@ def test_resume_does_not_open_a_symlinked_frames_folder(tmp_path):
     again.run(out=tmp_path, checkpoint_every=20, resume=True)
     assert again.resumed_from_step is None and {p.name: p.read_bytes() for p in victim.iterdir()} == before
 
+
+# -- a kill at any write of the output (issue 27 item 1) ----------------------------------------
+# The calls by which a run changes its output directory; a kill (SIGKILL, injected by strace on
+# entry to the call, so the call does not happen) at any of them must leave every finished frame
+# readable and a --resume that ends bitwise as the uninterrupted run.
+OUTPUT_CALLS = ("pwrite64", "write", "fsync", "fdatasync", "ftruncate", "rename", "renameat", "renameat2", "unlink",
+                "unlinkat", "mkdir", "mkdirat", "rmdir")
+SEEPAGE_SMALL = ["particles.spacing=0.02", "time.end=0.02", "output.interval=0.005"]
+KILL_CASES = {  # config, overrides, --checkpoint-every; kill points (_kill_points): spread over the run,
+    # in combining, at each step of closing (the same code for every scene, so once)
+    "water": (DAM_BREAK_YAML, SMALL, 20, 6, 1, True),
+    "coupled": (REPO / "config" / "validation" / "seepage_darcy.yaml", SEEPAGE_SMALL, 20, 6, 1, False),
+}
+
+
+def _run_argv(config, over, out, every):
+    return [sys.executable, "-m", "scoursph", "run", str(config), "--out", str(out), "--threads", "1",
+            "--checkpoint-every", str(every), "--set", *over]
+
+
+def _output_calls(log: str, out) -> list[tuple[str, int, str]]:
+    """(call, its invocation number in the run's process, the traced line) of every call of
+    the strace log that names a path under ``out``; numbered as strace counts for when=N (per
+    call and process, every invocation)."""
+    lines = [ln.split(None, 1) for ln in log.splitlines() if ln.strip()]
+    main = next(pid for pid, rest in lines if str(out) in rest)
+    counts, calls = {}, []
+    for pid, rest in lines:
+        m = re.match(r"(\w+)\(", rest)
+        if pid != main or not m:
+            continue
+        name = m.group(1)
+        counts[name] = counts.get(name, 0) + 1
+        if str(out) in rest:
+            calls.append((name, counts[name], rest))
+    return calls
+
+
+def _evenly(seq, n):
+    """n items of seq evenly apart, its first and last among them."""
+    return [seq[round(i * (len(seq) - 1) / max(n - 1, 1))] for i in range(n)] if seq and n else []
+
+
+def _kill_points(calls, spread, closing, close_steps):
+    """`spread` calls evenly over the run; in its close (after the last frame file is renamed
+    into place) `closing` of the writes that combine the frames and, with `close_steps`, the
+    first call of each other kind on each kind of file before and after the combined file is
+    renamed into place (its flush and rename, the sidecar's rewrite, removing the folder's
+    header, frame files and folder, the checkpoints and the lock; calls that fail with ENOENT
+    change nothing and are left out)."""
+    last_frame = max(k for k, (_, _, line) in enumerate(calls) if re.search(r"rename\(.*\.frames/\d+\.h5\.tmp", line))
+    tail = calls[last_frame + 1:]
+    firsts, combined = {}, False
+    for c in tail if close_steps else []:
+        if c[0] not in ("pwrite64", "write") and "ENOENT" not in c[2]:
+            firsts.setdefault((combined, c[0], re.sub(r"\d+", "N", c[2].split(",")[0])), c)
+        combined = combined or bool(re.match(r'rename\("[^"]*\.h5\.tmp"', c[2]))
+    chosen = _evenly(calls, spread) + _evenly([c for c in tail if c[0] == "pwrite64"], closing) + list(firsts.values())
+    return sorted(set(chosen), key=calls.index)
+
+
+def _h5_contents(path):
+    """Every object of an HDF5 file: datasets as (dtype, shape, bytes), and every attribute."""
+    import h5py
+
+    def attrs(obj):
+        return {k: np.asarray(v).tobytes() for k, v in obj.attrs.items()}
+
+    out = {}
+    with h5py.File(path, "r") as f:
+        out["/"] = attrs(f)
+        f.visititems(lambda k, v: out.__setitem__(k, (v.dtype.str, v.shape, v[...].tobytes(), attrs(v))
+                                                  if isinstance(v, h5py.Dataset) else attrs(v)))
+    return out
+
+
+def _check_killed_output(out, name, ref_h5):
+    """What a kill left: every frame file there opens and holds its frame as the uninterrupted
+    run wrote it, and open_run reads them; a combined file there is the whole uninterrupted
+    one.  Returns a word for what was there."""
+    import h5py
+    from scoursph.engine.reader import frame_files
+
+    folder, final = out / f"{name}.frames", out / f"{name}.h5"
+    ref = _h5_contents(ref_h5)
+    files = frame_files(folder) if folder.is_dir() else []
+    for fp in files:
+        with h5py.File(fp, "r") as f:
+            group = f["frames"][fp.stem]
+            for ds in group:
+                assert group[ds][...].tobytes() == ref[f"frames/{fp.stem}/{ds}"][2], (fp, ds)
+    if final.exists():
+        assert _h5_contents(final) == ref, "a combined output file that is not whole"
+        return "combined"
+    if (folder / "header.h5").exists():
+        run, steps = scoursph.open_run(out), scoursph.open_run(ref_h5).diagnostics()["step"].values
+        assert run.path == folder and len(run) == len(files) and run.attrs.get("status") is None
+        assert np.array_equal(run.diagnostics()["step"].values, steps[:len(files)])
+        return f"{len(files)} frames"
+    return "no output yet"
+
+
+@pytest.mark.skipif(shutil.which("strace") is None, reason="needs strace (its fault injection kills the run)")
+@pytest.mark.parametrize("case", list(KILL_CASES))
+def test_kill_at_any_output_write_keeps_frames_and_resumes_bitwise(tmp_path, case, restore_threads):
+    """Kill `scoursph run --checkpoint-every N` (SIGKILL from strace) at output calls spread
+    over a short run and its close: after each kill every frame file there is readable and
+    bitwise as written by the uninterrupted run, and --resume ends with the same output file
+    (every dataset and attribute) and the same final state as that run, its directory left
+    with only the file and the sidecar.  SCOURSPH_KILL_ALL=1 kills at every output call."""
+    config, over, every, spread, closing, close_steps = KILL_CASES[case]
+    env = dict(os.environ, OMP_NUM_THREADS="1")
+    ref_out, log = tmp_path / "ref", tmp_path / "strace.log"
+    traced = subprocess.run(["strace", "-f", "-qq", "-y", "-o", str(log), "-e", "trace=" + ",".join(OUTPUT_CALLS),
+                             *_run_argv(config, over, ref_out, every)], capture_output=True, text=True, env=env,
+                            timeout=120, stdin=subprocess.DEVNULL)
+    assert traced.returncode == 0, traced.stderr
+    ref = scoursph.Simulation(config, over, threads=1)
+    name = ref.config["name"]
+    ref.run(out=tmp_path / "ref_state", checkpoint_every=every)
+    calls = _output_calls(log.read_text(), ref_out)
+    points = calls if os.environ.get("SCOURSPH_KILL_ALL") else _kill_points(calls, spread, closing, close_steps)
+    outcomes = []
+    for k, (call, n, line) in enumerate(points):
+        out = tmp_path / f"kill{k}"
+        r = subprocess.run(["strace", "-f", "-qq", "-o", "/dev/null", "-e", f"trace={call}",
+                            "-e", f"inject={call}:signal=SIGKILL:when={n}", *_run_argv(config, over, out, every)],
+                           capture_output=True, text=True, env=env, timeout=120, stdin=subprocess.DEVNULL)
+        assert r.returncode in (-signal.SIGKILL, 0), f"{call} #{n}: {r.stderr}"
+        left = _check_killed_output(out, name, ref_out / f"{name}.h5") if r.returncode else "not reached"
+        again = scoursph.Simulation(config, over, threads=1)
+        again.run(out=out, checkpoint_every=every, resume=True)
+        assert _h5_contents(out / f"{name}.h5") == _h5_contents(ref_out / f"{name}.h5"), f"{call} #{n}: {line}"
+        assert_bitwise(run_state(ref), run_state(again))
+        assert sorted(p.name for p in out.iterdir()) == [f"{name}.h5", f"{name}.xdmf"], f"{call} #{n}"
+        outcomes.append(f"{call} #{n} ({line[:90]}): {left}; resumed from step {again.resumed_from_step}")
+    print(f"\n{case}: {len(points)} of {len(calls)} output calls\n" + "\n".join(outcomes))
