@@ -107,6 +107,13 @@ def _folder_view(folder: Path) -> h5py.File:
     return view
 
 
+def _times(f) -> np.ndarray:
+    """The frame times of the series (/diagnostics/time); none in an output without frames
+    (a frames folder killed before its first frame file)."""
+    g = f["diagnostics"]
+    return g["time"][...] if "time" in g else np.zeros(0)
+
+
 class Run:
     """An scoursph output: the HDF5 file of a closed run (status completed, unstable: ... or
     interrupted), or the frames folder of a run that is going on or was killed (no status),
@@ -166,9 +173,9 @@ class Run:
     def diagnostics(self) -> xr.Dataset:
         with self._file() as f:
             g = f["diagnostics"]
-            t = g["time"][...]
+            t = _times(f)
             data = {k: xr.Variable(("time",), g[k][...], attrs=_attrs(g[k])) for k in g if k != "time"}
-            tattrs = _attrs(g["time"])
+            tattrs = _attrs(g["time"]) if "time" in g else {}
         ds = xr.Dataset(data, coords={"time": t})
         ds["time"].attrs.update(tattrs)
         return ds
@@ -181,10 +188,11 @@ class Run:
             if "bodies" not in f:
                 return None
             names = sorted(f["bodies"].keys(), key=lambda nm: int(f["bodies"][nm].attrs["number"]))
-            t = f["diagnostics"]["time"][...]
+            t = _times(f)
             g = f["bodies"]
-            n = min([len(t)] + [len(g[nm][k]) for nm in names for k in BODY_SERIES])
-            data = {k: np.stack([g[nm][k][:n] for nm in names], axis=1) for k in BODY_SERIES}
+            n = min([len(t)] + [len(g[nm][k]) for nm in names for k in BODY_SERIES if k in g[nm]])
+            data = {k: np.stack([g[nm][k][:n] if k in g[nm] else np.zeros(0) for nm in names], axis=1)
+                    for k in BODY_SERIES}
             width = [float(g[nm].attrs["width"]) for nm in names]
             vel = [list(g[nm].attrs["velocity"]) for nm in names]
         ds = bodies_dataset(t[:n], names, data)
@@ -202,10 +210,11 @@ class Run:
             if "probes" not in f:
                 raise KeyError(f"{self.path} has no probes (the config lists none)")
             g = f["probes"]
-            t = f["diagnostics"]["time"][...]
+            t = _times(f)
             data = {k: xr.Variable(("time", "probe"), g[k][...], attrs=_attrs(g[k]))
                     for k in g if k not in ("x", "y")}
-            coords = dict(time=("time", t[: len(g["p"])], {"units": "s", "long_name": "simulated time"}),
+            rows = len(g["p"]) if "p" in g else 0
+            coords = dict(time=("time", t[:rows], {"units": "s", "long_name": "simulated time"}),
                           probe=("probe", names or [f"probe{k}" for k in range(g["x"].shape[0])]),
                           x=("probe", g["x"][...], _attrs(g["x"])), y=("probe", g["y"][...], _attrs(g["y"])))
             sampling = g.attrs.get("sampling", "instantaneous, at the frame time")
@@ -221,12 +230,13 @@ class Run:
             if "gauges" not in f:
                 raise KeyError(f"{self.path} has no gauges (the config lists none)")
             g = f["gauges"]
-            t = f["diagnostics"]["time"][...]
-            lvl = g["level"][...]
+            t = _times(f)
+            lvl = g["level"][...] if "level" in g else np.zeros((0, len(g["x"])))
             coords = dict(time=("time", t[: lvl.shape[0]], {"units": "s", "long_name": "simulated time"}),
                           gauge=("gauge", names or [f"gauge{k}" for k in range(lvl.shape[1])]),
                           **{k: ("gauge", g[k][...], _attrs(g[k])) for k in ("x", "y_lo", "y_hi")})
-            data = dict(level=xr.Variable(("time", "gauge"), lvl, attrs=_attrs(g["level"])))
+            labels = _attrs(g["level"]) if "level" in g else {}
+            data = dict(level=xr.Variable(("time", "gauge"), lvl, attrs=labels))
         return xr.Dataset(data, coords=coords, attrs={"source": "scoursph gauges", "path": str(self.path)})
 
     def to_dataset(self) -> xr.Dataset:
