@@ -218,8 +218,8 @@ OUTPUT_CALLS = ("pwrite64", "write", "fsync", "fdatasync", "ftruncate", "rename"
 SEEPAGE_SMALL = ["particles.spacing=0.02", "time.end=0.02", "output.interval=0.005"]
 KILL_CASES = {  # config, overrides, --checkpoint-every; kill points (_kill_points): spread over the run,
     # in combining, at each step of closing (the same code for every scene, so once)
-    "water": (DAM_BREAK_YAML, SMALL, 20, 6, 1, True),
-    "coupled": (REPO / "config" / "validation" / "seepage_darcy.yaml", SEEPAGE_SMALL, 20, 6, 1, False),
+    "water": (DAM_BREAK_YAML, SMALL, 20, 4, 1, True),
+    "coupled": (REPO / "config" / "validation" / "seepage_darcy.yaml", SEEPAGE_SMALL, 20, 5, 1, False),
 }
 
 
@@ -252,7 +252,8 @@ def _evenly(seq, n):
 
 
 def _kill_points(calls, spread, closing, close_steps):
-    """`spread` calls evenly over the run; in its close (after the last frame file is renamed
+    """`spread` calls evenly over the run; the renames that put the header and the first frame
+    file into place (a folder with a header and no frame, then one frame); in its close (after the last frame file is renamed
     into place) `closing` of the writes that combine the frames and, with `close_steps`, the
     first call of each other kind on each kind of file before and after the combined file is
     renamed into place (its flush and rename, the sidecar's rewrite, removing the folder's
@@ -265,7 +266,9 @@ def _kill_points(calls, spread, closing, close_steps):
         if c[0] not in ("pwrite64", "write") and "ENOENT" not in c[2]:
             firsts.setdefault((combined, c[0], re.sub(r"\d+", "N", c[2].split(",")[0])), c)
         combined = combined or bool(re.match(r'rename\("[^"]*\.h5\.tmp"', c[2]))
-    chosen = _evenly(calls, spread) + _evenly([c for c in tail if c[0] == "pwrite64"], closing) + list(firsts.values())
+    first = [c for c in calls if re.search(r"rename\(.*\.frames/(header|000000)\.h5\.tmp", c[2])]
+    chosen = (_evenly(calls, spread) + first + _evenly([c for c in tail if c[0] == "pwrite64"], closing)
+              + list(firsts.values()))
     return sorted(set(chosen), key=calls.index)
 
 
@@ -303,9 +306,9 @@ def _check_killed_output(out, name, ref_h5):
         assert _h5_contents(final) == ref, "a combined output file that is not whole"
         return "combined"
     if (folder / "header.h5").exists():
-        run, steps = scoursph.open_run(out), scoursph.open_run(ref_h5).diagnostics()["step"].values
+        run, diag = scoursph.open_run(out), scoursph.open_run(ref_h5).diagnostics().isel(time=slice(0, len(files)))
         assert run.path == folder and len(run) == len(files) and run.attrs.get("status") is None
-        assert np.array_equal(run.diagnostics()["step"].values, steps[:len(files)])
+        assert run.diagnostics().identical(diag) or not files and run.diagnostics().sizes["time"] == 0
         return f"{len(files)} frames"
     return "no output yet"
 
