@@ -33,10 +33,10 @@
  *   particles beyond the outer edge (d > L) and buffer above the level (y > z_s + dx/2) are
  *   removed (mass out);
  *   each row of height dx whose centre lies below z_s gets new particles dx behind its deepest
- *   one while they stay dx/2 inside the outer edge (inflow: the band refills behind the water
- *   it passes on), and dx in front of its shallowest while they stay dx/2 behind the interface
- *   (a rising level, or water that left faster than it came); an empty row gets one particle
- *   per column, so the band fills at sph_prepare;
+ *   one while they stay dx/2 inside the outer edge, unless it moves out (inflow: the band
+ *   refills behind the water it passes on), and dx in front of its shallowest while they stay
+ *   dx/2 behind the interface, unless it moves in (a rising level, or water that left faster
+ *   than it came); an empty row gets one particle per column, so the band fills at sph_prepare;
  *   new particles have the band's density and mass rho dx^2 / S (mass in), the next free ids.
  * Mass in and out is counted per boundary (sph_open_boundary_state).  Scenes without open
  * boundaries (params.n_open_boundaries = 0) allocate nothing and run nothing here.
@@ -338,9 +338,18 @@ static void compact(struct sim *s, const char *gone, long n_old)
     s->n = w;
 }
 
+/* The normal velocity u_n (along n, > 0 into the domain) of row r of band k. */
+static double row_velocity(const struct open_boundary *ob, const struct open_boundary_work *w, int r)
+{
+    if (ob->velocity == SPH_OPEN_OUTFLOW) return fmin(w->u_n, 0.0); /* the depth mean, out only */
+    if (ob->velocity == SPH_OPEN_EXTRAPOLATED && r >= 0 && w->un_cnt[r] > 0) return w->un_sum[r] / (double)w->un_cnt[r];
+    return 0.0;
+}
+
 /* Rows of the band below the level: new particles dx behind the deepest one while they stay
- * half a spacing inside the outer edge, and dx in front of the shallowest while they stay half a
- * spacing behind the interface (an empty row gets one per column), at the row's centre. */
+ * half a spacing inside the outer edge (unless the row moves out), and dx in front of the
+ * shallowest while they stay half a spacing behind the interface (unless it moves in); an empty
+ * row gets one per column; at the row's centre. */
 static int refill_rows(struct sim *s, const double *z)
 {
     const double dx = s->par.dx, eps = 1e-9 * dx;
@@ -351,10 +360,12 @@ static int refill_rows(struct sim *s, const double *z)
             const double y = ob->bottom + (r + 0.5) * dx;
             if (!(y < z[k])) break;
             double back = w->dmax[r], front = w->dmin[r];
+            const double un = row_velocity(ob, w, r);
             if (!isfinite(back)) { /* empty row: the band's columns */
                 back = -0.5 * dx;
                 front = INFINITY;
-            }
+            } else if (un < 0.0) back = INFINITY; /* outflow: the rows leave behind them, as they should */
+            else if (un > 0.0) front = INFINITY;  /* inflow: the water in front takes what the rows pass on */
             for (double d = back + dx; d <= ob->thickness - 0.5 * dx + eps; d += dx) {
                 int rc = insert(s, k, ob->position - ob->nx * d, y, z[k]);
                 if (rc) return rc;
@@ -378,12 +389,7 @@ static void impose(struct sim *s, const double *z)
         if (k < 0) continue;
         const struct open_boundary *ob = &s->open[k];
         const struct open_boundary_work *w = &s->open_work[k];
-        double u = 0.0; /* along x */
-        if (ob->velocity == SPH_OPEN_OUTFLOW) u = fmin(w->u_n, 0.0) * ob->nx; /* the depth mean, out only */
-        else if (ob->velocity == SPH_OPEN_EXTRAPOLATED) {
-            const int r = row_of(s, ob, w, s->y[i]);
-            if (r >= 0 && w->un_cnt[r] > 0) u = w->un_sum[r] / (double)w->un_cnt[r] * ob->nx;
-        }
+        const double u = row_velocity(ob, w, row_of(s, ob, w, s->y[i])) * ob->nx; /* along x */
         s->rho[i] = band_density(s, s->y[i], z[k]);
         if (s->rhoh) s->rhoh[i] = s->rho[i];
         s->vx[i] = s->vxh[i] = u;

@@ -39,15 +39,14 @@ def test_second_run_into_a_busy_output_is_refused_and_the_first_completes(tmp_pa
     it opens any file: the first run's frames are not touched and it ends readable and
     completed."""
     out = tmp_path / "o"
-    first = scoursph_run("--out", out, "--checkpoint-every", "50",
-                         over=["particles.spacing=0.02", "time.end=0.4", "output.interval=0.02"], wait=False)
+    long_run = ["particles.spacing=0.02", "time.end=1.5", "output.interval=0.05"]  # outlasts the second's start
+    first = scoursph_run("--out", out, "--checkpoint-every", "50", over=long_run, wait=False)
     first_frame = out / "dam_break.frames" / "000000.h5"
     deadline = time.time() + 60
     while not first_frame.exists() and time.time() < deadline and first.poll() is None:
         time.sleep(0.01)
     assert first.poll() is None, "the first run ended before the second could start"
-    second = scoursph_run("--out", out, "--resume", "--summary", out / "run.json",
-                          over=["particles.spacing=0.02", "time.end=0.4", "output.interval=0.02"])
+    second = scoursph_run("--out", out, "--resume", "--summary", out / "run.json", over=long_run)
     still_running = first.poll() is None
     _, err = first.communicate(timeout=120)
     assert first.returncode == 0, err
@@ -57,7 +56,7 @@ def test_second_run_into_a_busy_output_is_refused_and_the_first_completes(tmp_pa
     assert "Traceback" not in second.stderr
     assert not (out / "run.json").exists(), "the refused run wrote no summary over the first's"
     run = open_finished(out / "dam_break.h5")
-    assert run.complete and run.times[-1] == pytest.approx(0.4)
+    assert run.complete and run.times[-1] == pytest.approx(1.5)
     assert not (out / "dam_break.lock").exists(), "a finished run removes its lock file"
 
 

@@ -134,3 +134,25 @@ def test_bad_case_key_is_a_config_error_of_the_cli(tmp_path, capsys):
     assert rc == 2
     assert "config error: scour.head: -0.1 is less than the minimum of 0" in capsys.readouterr().err
     assert not list(tmp_path.iterdir())
+
+
+def test_open_reservoirs_hold_the_levels_with_two_bands():
+    """scour.reservoirs = open: the same water, an open boundary at each end (one kernel support
+    of columns) holding the seaside level (extrapolated velocity) and the landside level (an
+    outlet), no feed and no weirs, open sides; the default keeps the particle reservoirs."""
+    over = ["scour.spacing=0.01"]
+    base = scoursph.Simulation(REPO / "config" / "scour" / "B1.yaml", over)
+    sim = scoursph.Simulation(REPO / "config" / "scour" / "B1.yaml", over + ["scour.reservoirs=open"])
+    cfg, meta = sim.config, sim.config["metadata"]["scour"]
+    dx = 0.01
+    assert "open_boundaries" not in base.config and base.config["walls"]["left"]["type"] == "free_slip"
+    assert [e["name"] for e in cfg["emitters"]] == ["overflow"] and cfg.get("outflows", []) == []
+    sea, land = cfg["open_boundaries"]
+    assert (sea["name"], sea["velocity"], sea["level"]) == ("sea", "extrapolated", meta["sea_level"])
+    assert (land["name"], land["velocity"], land["level"]) == ("land", "outflow", meta["land_level"])
+    assert sea["position"] == pytest.approx(3 * dx) and land["position"] == pytest.approx(cfg["domain"]["hi"][0] - 3 * dx)
+    assert cfg["walls"]["left"]["type"] == cfg["walls"]["right"]["type"] == "open"
+    assert sim.n == base.n and np.array_equal(np.sort(sim.x), np.sort(base.x))  # the same particles
+    buffer = sim.field("open_boundary")
+    assert set(np.unique(buffer)) == {0, 1, 2}
+    assert np.all(sim.x[buffer == 1] < 3 * dx) and np.all(sim.x[buffer == 2] > land["position"])

@@ -180,3 +180,18 @@ def test_darcy_flow_between_two_bands_through_a_porous_block():
     assert abs(levels["upstream"] - 0.25) < 0.1 * dx and abs(levels["downstream"] - 0.15) < 0.1 * dx, levels
     st = sim.open_boundary_state()
     assert st["upstream"]["inserted"] > 0 and st["downstream"]["removed"] > 0, st
+
+
+def test_an_outlet_lets_water_out_only():
+    """velocity: outflow at both ends of a tank filled 2 dx above the level: the bands take the
+    excess out (what they add is only their own rows' refill below the level, under a tenth of
+    what they take), the level falling below z_s + 0.5 dx in 3 s.  An outlet gives nothing back:
+    the draining water's inertia takes the level on below z_s (about 1 dx here), and only an
+    inflow from elsewhere (the overtopping, in the scour scene) raises it again."""
+    cfg = tank(0.02, "outflow")
+    cfg["blocks"][0]["hi"] = [0.6, Z_S + 2 * 0.02]
+    sim = scoursph.Simulation(cfg)
+    sim.advance_to(3.0)
+    st = sim.open_boundary_state()
+    assert all(v["mass_in"] < 0.1 * v["mass_out"] for v in st.values()), st
+    assert sim.gauge_levels()["middle"] < Z_S + 0.5 * 0.02, sim.gauge_levels()

@@ -25,6 +25,10 @@ raises the steady upward gradient under the shoulder above B1's (the flow turns 
 pile's tip at CH2's depth 3 cm landward of it, though the pile cuts the total seepage), and the
 raised layer lowers it.  The three runs use the shipped 0.5 s start-up, with 5 k over its first
 0.25 s, on two workers of one thread each.
+
+A and B1 run a second time with the levels held by open boundaries instead of the particle
+reservoirs (scour.reservoirs = open, the issue's test (c)), against the same reference and
+tolerances, each against its own A's hydrostatic error.
 """
 import json
 
@@ -41,6 +45,7 @@ pytestmark = pytest.mark.slow  # over ~30 s: left out of `make test-fast`
 
 DX = 0.005
 RUNS = ("B1", "D", "A")
+OPEN = ("B1", "A")    # also with scour.reservoirs = open: the levels held by open boundaries (run "<case>_open")
 CELL = 0.001                    # Laplace cells [m] (against 2 mm: test_laplace_mound_is_balanced_and_converged)
 
 
@@ -83,7 +88,9 @@ def test_laplace_mound_is_balanced_and_converged(case, countermeasure, head):
 @pytest.fixture(scope="module")
 def runs(tmp_path_factory):
     args = ("--set", f"scour.spacing={DX}", "--set", "scour.overflow_flux=0", "--set", "scour.overflow_time=0.05")
-    res = run_cases(tmp_path_factory.mktemp("scour_seepage"), {c: (c, args) for c in RUNS}, timeout=1800)
+    runs = {c: (c, args) for c in RUNS}
+    runs.update({f"{c}_open": (c, args + ("--set", "scour.reservoirs=open")) for c in OPEN})
+    res = run_cases(tmp_path_factory.mktemp("scour_seepage"), runs, timeout=1800)
     for name, ds in res.items():
         assert ds.attrs["status"] == "completed", name
     return res
@@ -102,27 +109,29 @@ def compared(runs):
     for name, ds in runs.items():
         lap, dh = laplace(ds)
         rows[name] = dict(dh=dh, i_x=start_up_mean(ds, "i_x"), i_y=start_up_mean(ds, "i_y"), lap_x=lap["i_x"], lap_y=lap["i_y"])
-    off = rows["A"]["i_y"]
+    for name, r in rows.items():  # the hydrostatic error of the same water: A's, with the same reservoirs
+        r["off"] = rows["A_open" if name.endswith("_open") else "A"]["i_y"]
     print("\nsteady seepage at dx = 5 mm against Laplace (i_y seepage part = i_y - i_y(A)):\n" + "\n".join(
         f"  {c:>2}: dh {100 * r['dh']:.2f} cm  i_x {r['i_x']:.4f} / {r['lap_x']:.4f}  "
-        f"i_y {r['i_y']:.4f}, seepage part {r['i_y'] - off:.4f} / {r['lap_y']:.4f}" for c, r in rows.items()))
+        f"i_y {r['i_y']:.4f}, seepage part {r['i_y'] - r['off']:.4f} / {r['lap_y']:.4f}" for c, r in rows.items()))
     return rows
 
 
-def test_no_head_difference_gives_only_the_hydrostatic_error(compared):
+@pytest.mark.parametrize("case", ["A", "A_open"])
+def test_no_head_difference_gives_only_the_hydrostatic_error(compared, case):
     """A: i_y is the SPH pore pressure's hydrostatic error, |i_y| < 0.015."""
-    a = compared["A"]
+    a = compared[case]
     assert abs(a["i_y"]) < 0.015 and abs(a["i_x"]) < 0.015, a
 
 
-@pytest.mark.parametrize("case", ["B1", "D"])
+@pytest.mark.parametrize("case", ["B1", "D", "B1_open"])
 def test_horizontal_gradient_against_laplace(compared, case):
     r = compared[case]
     assert r["i_x"] == pytest.approx(r["lap_x"], rel=0.05), r
 
 
-@pytest.mark.parametrize("case", ["B1", "D"])
+@pytest.mark.parametrize("case", ["B1", "D", "B1_open"])
 def test_upward_gradient_against_laplace(compared, case):
     """The seepage part of i_y (i_y less A's hydrostatic error) within 5 % of Laplace."""
     r = compared[case]
-    assert r["i_y"] - compared["A"]["i_y"] == pytest.approx(r["lap_y"], rel=0.05), r
+    assert r["i_y"] - r["off"] == pytest.approx(r["lap_y"], rel=0.05), r
