@@ -115,6 +115,7 @@ properties:
       spilling over a weir, the landside basin spilling over a weir) or open (an open boundary at
       each end of the domain, a hydrostatic buffer band holding the seaside and the landside level;
       no feed, no weirs)
+    type: string
     enum: [particles, open]
     default: particles
   reservoir_feed:
