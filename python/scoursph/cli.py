@@ -296,8 +296,14 @@ def cmd_bench(args) -> int:
         log = lambda m: print(m, file=sys.stderr, flush=True)  # noqa: E731
         if args.scour:
             from .bench import scour as bench_scour
-            result = bench_scour.run_scour_bench(threads=args.threads, repeat=args.repeat, log=log,
-                                                 **({"spacing": args.scour_dx} if args.scour_dx else {}))
+            try:
+                result = bench_scour.run_scour_bench(threads=args.threads, repeat=args.repeat, log=log,
+                                                     reservoirs=args.scour_reservoirs, substeps=args.scour_substeps,
+                                                     peer_command=args.peer_command,
+                                                     **({"spacing": args.scour_dx} if args.scour_dx else {}))
+            except RuntimeError as e:
+                print(f"error: {e}", file=sys.stderr)
+                return 1
             table, name = bench_scour.format_scour_table(result), "bench_scour.json"
         else:
             from .bench import soil as bench_soil
@@ -388,9 +394,17 @@ def build_parser() -> argparse.ArgumentParser:
                         "same size, runout vs 1.2 a); JSON next to --json as bench_soil.json")
     b.add_argument("--soil-dx", type=float, metavar="M", help="--soil: the coarser spacing (default 0.0025)")
     b.add_argument("--scour", action="store_true",
-                   help="the scour-case benchmark instead: B1 at dx = 5 mm with 1 and 4 soil substeps, the "
-                        "wall time of a whole case at that speed; JSON next to --json as bench_scour.json")
+                   help="the scour-case benchmark instead: B1 at dx = 5 mm with the particle reservoirs and "
+                        "with open boundaries, the wall time of a whole case at that speed; JSON next to --json "
+                        "as bench_scour.json")
     b.add_argument("--scour-dx", type=float, metavar="M", help="--scour: the spacing (default 0.005)")
+    b.add_argument("--scour-reservoirs", nargs="+", choices=["particles", "open"], default=["particles", "open"],
+                   help="--scour: the scenes timed (scour.reservoirs; default both)")
+    b.add_argument("--scour-substeps", type=int, nargs="+", default=[4], metavar="K",
+                   help="--scour: the soil substep counts timed (scour.soil_substeps; default 4)")
+    b.add_argument("--peer-command", metavar="CMD",
+                   help="--scour: a shell command timing a peer code, run before and after, printing a line "
+                        "'RESULT {json}' with particle_steps_per_s; each row then also gives its ratio to it")
     b.add_argument("--repeat", type=int, default=3, metavar="N",
                    help="--soil, --scour: time each run N times, interleaved, and keep the fastest (default 3)")
     b.add_argument("--no-seepage", action="store_true", help="skip the coupled Darcy permeameter runs")

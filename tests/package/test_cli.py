@@ -180,23 +180,34 @@ def test_soil_bench_keeps_the_fastest_of_its_repeats(tmp_path):
     assert r.returncode == 2 and "--repeat" in r.stderr, r.stderr
 
 
-def test_scour_bench_times_both_steppings(tmp_path):
-    """bench --scour at a coarse spacing and a short window: one row per substep count and
+def test_scour_bench_times_both_scenes_and_steppings(tmp_path):
+    """bench --scour at a coarse spacing and a short window: one row per scene, substep count and
     thread count, particle-steps/s = particles x steps / wall, the case's wall time from the
-    simulated rate, the substeps' speed-up against the single-rate row; and through the CLI."""
+    simulated rate, the speed-up against the first row (particle reservoirs, single-rate), the
+    peer ratio against a peer command's RESULT line; and through the CLI."""
     from scoursph.bench.scour import format_scour_table, run_scour_bench
 
-    res = run_scour_bench(spacing=0.01, threads=[1], window=0.004, jet_start=0.002, repeat=1)
-    one, four = res["timing"]
-    assert (one["soil_substeps"], four["soil_substeps"]) == (1, 4)
-    for r in (one, four):
+    peer = "echo 'RESULT {\"particle_steps_per_s\": 1000000.0}'"
+    res = run_scour_bench(spacing=0.01, threads=[1], window=0.004, jet_start=0.002, repeat=1, substeps=(1, 4),
+                          peer_command=peer)
+    one, four, open_one, open_four = res["timing"]
+    assert [(r["reservoirs"], r["soil_substeps"]) for r in res["timing"]] == [
+        ("particles", 1), ("particles", 4), ("open", 1), ("open", 4)]
+    for r in res["timing"]:
         assert r["status"] == "ok" and r["sim_time"] == pytest.approx(0.004)
         assert r["particle_steps_per_s"] == pytest.approx(r["particles"] * r["steps"] / r["wall_s"])
         assert r["case_wall_s"] == pytest.approx(2.5 * r["wall_s"] / r["sim_time"])   # 0.5 + 2.0 s
+        assert r["peer_ratio"] == pytest.approx(r["particle_steps_per_s"] / 1e6)
+        assert r["scaling"] == pytest.approx(1.0)                                    # one thread count
     assert four["steps"] < one["steps"]          # the outer step is the water's, longer
+    assert open_four["particles"] < four["particles"]  # the open boundaries' shorter water
     assert four["speedup"] == pytest.approx(one["wall_s"] / four["wall_s"])
-    assert "speed-up" in format_scour_table(res)
+    assert open_four["speedup"] == pytest.approx(one["wall_s"] / open_four["wall_s"])
+    assert "speed-up" in format_scour_table(res) and "peer" in format_scour_table(res)
     with pytest.raises(ValueError, match="jet_start"):
         run_scour_bench(window=0.01, jet_start=0.02)
+    with pytest.raises(RuntimeError, match="RESULT"):
+        run_scour_bench(spacing=0.01, threads=[1], window=0.004, jet_start=0.002, repeat=1, reservoirs=("open",),
+                        peer_command="echo no result")
     r = run_cli("bench", "--scour", "--repeat", "0", "--json", tmp_path / "bench.json")
     assert r.returncode == 2 and "--repeat" in r.stderr, r.stderr

@@ -6,7 +6,8 @@ import pytest
 
 import scoursph
 from scoursph import ConfigError
-from scoursph.scene.breakwater import Breakwater, polygon_area
+from scoursph.constants import SOIL
+from scoursph.scene.breakwater import Breakwater, polygon_area, scour_scene
 
 from scenes import REPO
 
@@ -108,7 +109,8 @@ def test_no_overtopping_builds_without_the_jet():
 def test_scour_case_schema_documents_every_key():
     """schemas/scour_case.schema.yaml: every key of the scour section and of its breakwater has a
     type, a description and a default (x_toe and pile_depth: a default depending on other keys,
-    described); every number a unit and a lower bound."""
+    described; sea_length and land_length: one default per reservoirs mode, described); every
+    number a unit and a lower bound."""
     import jsonschema
 
     from scoursph.scene.breakwater import scour_case_schema, scour_defaults
@@ -121,10 +123,18 @@ def test_scour_case_schema_documents_every_key():
             assert p.get("type") and p.get("description"), key
             if p["type"] in ("number", "integer"):
                 assert p.get("unit") and ("minimum" in p or "exclusiveMinimum" in p), key
+            if key in ("sea_length", "land_length"):
+                modes = schema["properties"]["reservoirs"]["enum"]
+                assert "default" not in p and sorted(p["default_by_reservoirs"]) == sorted(modes), key
+                assert all(f"{v} m with reservoirs = {m}" in " ".join(p["description"].split())
+                           for m, v in p["default_by_reservoirs"].items()), key
+                continue
             assert ("default" in p) != (key in computed), key
             if key in computed:
                 assert "default" in p["description"], key
     assert scour_defaults()["breakwater"]["countermeasure"] == "none"
+    assert scour_defaults()["sea_length"] == schema["properties"]["sea_length"]["default_by_reservoirs"][
+        scour_defaults()["reservoirs"]]
 
 
 def test_bad_case_key_is_a_config_error_of_the_cli(tmp_path, capsys):
@@ -137,9 +147,12 @@ def test_bad_case_key_is_a_config_error_of_the_cli(tmp_path, capsys):
 
 
 def test_open_reservoirs_hold_the_levels_with_two_bands():
-    """scour.reservoirs = open: the same water, an open boundary at each end (one kernel support
-    of columns) holding the seaside level (extrapolated velocity) and the landside level (an
-    outlet), no feed and no weirs, open sides; the default keeps the particle reservoirs."""
+    """scour.reservoirs = open: an open boundary at each end (one kernel support of columns)
+    holding the seaside level (extrapolated velocity) and the landside level (an outlet), no feed
+    and no weirs, open sides, the water shorter (the schema's open sea_length and land_length):
+    the same mound shifted to the new toe, the level gauges between band and toe; the default
+    keeps the particle reservoirs.  Water too short for a kernel support between band and toe is
+    refused naming the key."""
     over = ["scour.spacing=0.01"]
     base = scoursph.Simulation(REPO / "config" / "scour" / "B1.yaml", over)
     sim = scoursph.Simulation(REPO / "config" / "scour" / "B1.yaml", over + ["scour.reservoirs=open"])
@@ -152,7 +165,17 @@ def test_open_reservoirs_hold_the_levels_with_two_bands():
     assert (land["name"], land["velocity"], land["level"]) == ("land", "outflow", meta["land_level"])
     assert sea["position"] == pytest.approx(3 * dx) and land["position"] == pytest.approx(cfg["domain"]["hi"][0] - 3 * dx)
     assert cfg["walls"]["left"]["type"] == cfg["walls"]["right"]["type"] == "open"
-    assert sim.n == base.n and np.array_equal(np.sort(sim.x), np.sort(base.x))  # the same particles
+    shift = meta["x_profile"][0] - base.config["metadata"]["scour"]["x_profile"][0]
+    assert meta["x_profile"][0] == pytest.approx(0.06) and shift == pytest.approx(-0.09)
+    assert cfg["domain"]["hi"][0] == pytest.approx(meta["x_profile"][1] + 0.08)
+    soil = lambda s_: np.sort(s_.x[s_.type == SOIL])  # noqa: E731 (the mound, moved with its toe)
+    assert np.allclose(soil(sim), soil(base) + shift, atol=1e-12)
+    assert sim.diagnostics()["n_fluid"] < 0.8 * base.diagnostics()["n_fluid"]
+    for g in cfg["gauges"]:
+        assert 3 * dx < g["x"] < meta["x_profile"][0] or meta["x_profile"][1] < g["x"] < land["position"], g
     buffer = sim.field("open_boundary")
     assert set(np.unique(buffer)) == {0, 1, 2}
     assert np.all(sim.x[buffer == 1] < 3 * dx) and np.all(sim.x[buffer == 2] > land["position"])
+    for key, value in (("sea_length", 0.05), ("land_length", 0.05)):
+        with pytest.raises(ConfigError, match=f"scour.{key}: with reservoirs = open .* kernel support"):
+            scour_scene(dict(spacing=dx, reservoirs="open", **{key: value}))

@@ -55,8 +55,19 @@ def scour_case_schema() -> dict:
 
 def scour_defaults() -> dict:
     """Every key of a scour case at its default (the schema's), as a new dict; ``breakwater``
-    without x_toe and pile_depth, whose defaults depend on other keys."""
-    return fill_defaults(scour_case_schema(), {})
+    without x_toe and pile_depth, whose defaults depend on other keys; sea_length and
+    land_length those of the default reservoirs (_fill_reservoir_lengths)."""
+    return _fill_reservoir_lengths(fill_defaults(scour_case_schema(), {}))
+
+
+def _fill_reservoir_lengths(spec: dict) -> dict:
+    """sea_length and land_length, where not given, at the schema's default for the case's
+    reservoirs (``default_by_reservoirs``: the particle reservoirs need room for the feed and the
+    weirs, the open boundaries only their band and some clear water)."""
+    props = scour_case_schema()["properties"]
+    for key in ("sea_length", "land_length"):
+        spec.setdefault(key, props[key]["default_by_reservoirs"][spec["reservoirs"]])
+    return spec
 
 
 def _breakwater_schema() -> dict:
@@ -262,7 +273,7 @@ def resolve_scour_case(case: Mapping) -> dict:
     schema = scour_case_schema()
     validate(schema, dict(case), ["scour"])
     check_finite(dict(case), ["scour"])
-    spec = fill_defaults(schema, copy.deepcopy(dict(case)))
+    spec = _fill_reservoir_lengths(fill_defaults(schema, copy.deepcopy(dict(case))))
     soil = {**copy.deepcopy(schema["properties"]["soil"]["default"]), **spec["soil"]}
     if float(spec["startup_factor"]) != 1.0:
         # the raised start-up permeability ends by the overtopping: the default end is cut to a
@@ -357,7 +368,9 @@ def scour_water(spec: Mapping, bw: Breakwater, lv: Levels, box: Box) -> tuple[li
     H, dx, x_end, top = bw.mound_height, box.dx, box.x_end, box.top
     sea, land = lv.sea, lv.land
     open_ends = spec["reservoirs"] == "open"
-    if not open_ends:
+    if open_ends:
+        _check_bands_fit(spec, bw, box)
+    else:
         _check_weir_fits(spec, bw, dx)
     blocks = [dict(name="sea", material="water", shape="polygon", hydrostatic=True,
                    vertices=[[0.0, 0.0], [bw.x_toe, 0.0], [bw.crest_lo, H], [bw.x_caisson_sea, H],
@@ -404,15 +417,34 @@ def scour_water(spec: Mapping, bw: Breakwater, lv: Levels, box: Box) -> tuple[li
     return blocks, emitters, outflows, []
 
 
+def _band(spec: Mapping, dx: float) -> float:
+    """Width of an open boundary's band: ceil(2h / dx) columns, one kernel support."""
+    return math.ceil(2.0 * float(spec["h_factor"]) - 1e-9) * dx
+
+
 def _open_ends(spec: Mapping, lv: Levels, box: Box) -> list:
-    """The open boundaries of ``reservoirs: open``: a band of ceil(2h / dx) columns at each end
-    of the domain, above its floor, holding the seaside level (extrapolated velocity) and the
-    landside level (an outlet)."""
-    dx = box.dx
-    band = math.ceil(2.0 * float(spec["h_factor"]) - 1e-9) * dx
+    """The open boundaries of ``reservoirs: open``: a band (_band) at each end of the domain,
+    above its floor, holding the seaside level (extrapolated velocity) and the landside level
+    (an outlet)."""
+    band = _band(spec, box.dx)
     return [dict(name="sea", position=band, normal=[1, 0], bottom=0.0, level=lv.sea, velocity="extrapolated"),
             dict(name="land", position=box.x_end - band, normal=[-1, 0], bottom=0.0, level=lv.land,
                  velocity="outflow")]
+
+
+def _check_bands_fit(spec: Mapping, bw: Breakwater, box: Box) -> None:
+    """With open boundaries the water between each band and the mound's toe must be at least one
+    kernel support (2h) long, so that no soil particle is within reach of a buffer particle."""
+    dx = box.dx
+    band, support = _band(spec, dx), 2.0 * float(spec["h_factor"]) * dx
+    sides = [("sea_length" if "x_toe" not in spec["breakwater"] else "breakwater.x_toe", bw.x_toe - band),
+             ("land_length", box.x_end - band - bw.x_toe_land)]
+    for key, clear in sides:
+        if clear < support - 1e-9:
+            raise ConfigError(f"scour.{key}: with reservoirs = open the water between the open boundary's band "
+                              f"({band:g} m at spacing {dx:g} m) and the mound's toe is {clear:.3g} m long, less than "
+                              f"a kernel support 2h = {support:.3g} m: lengthen it to at least {band + support:.3g} m "
+                              f"or use a finer spacing")
 
 
 def _check_weir_fits(spec: Mapping, bw: Breakwater, dx: float) -> None:
@@ -427,15 +459,19 @@ def _check_weir_fits(spec: Mapping, bw: Breakwater, dx: float) -> None:
                       f"needs x_toe > 8 dx: a spacing below about sea_length / 8 = {spec['sea_length'] / 8:.3g} m")
 
 
-def scour_instruments(bw: Breakwater, lv: Levels, box: Box) -> tuple[list, list]:
+def scour_instruments(spec: Mapping, bw: Breakwater, lv: Levels, box: Box) -> tuple[list, list]:
     """(probes, gauges): probes CH1-CH4 as Breakwater.probes; level gauges ``sea`` and ``land``
     of the two held levels (their difference is the head difference h), in the middle of the
-    seaside reservoir and of the landside basin beyond the weirs' reach."""
+    seaside water before the toe and of the landside water beyond the toe, clear of the feed and
+    the weirs' reach or of the open boundaries' bands."""
     dx = box.dx
     probes = [dict(name=k, at=list(v)) for k, v in bw.probes().items()]
     g_lo, g_hi = lv.land - 0.05, box.top - dx
-    gauges = [dict(name="sea", x=_lattice(0.5 * bw.x_toe, dx) + 0.5 * dx, y=[g_lo, g_hi]),
-              dict(name="land", x=_lattice(0.5 * (bw.x_toe_land + box.x_end - 6 * dx), dx) + 0.5 * dx, y=[g_lo, g_hi])]
+    # between the seaside band (or the feed) and the toe; between the toe and the band (or the weir)
+    sea_from, land_to = (_band(spec, dx), box.x_end - _band(spec, dx)) if spec["reservoirs"] == "open" \
+        else (0.0, box.x_end - 6 * dx)
+    gauges = [dict(name="sea", x=_lattice(0.5 * (sea_from + bw.x_toe), dx) + 0.5 * dx, y=[g_lo, g_hi]),
+              dict(name="land", x=_lattice(0.5 * (bw.x_toe_land + land_to), dx) + 0.5 * dx, y=[g_lo, g_hi])]
     return probes, gauges
 
 
@@ -454,7 +490,7 @@ def scour_scene(case: Mapping) -> dict:
     lv = scour_levels(spec, bw)
     box = scour_box(spec, bw)
     water, emitters, outflows, open_ends = scour_water(spec, bw, lv, box)
-    probes, gauges = scour_instruments(bw, lv, box)
+    probes, gauges = scour_instruments(spec, bw, lv, box)
     surface_land = bw.layer()
     name = spec["name"]
     metadata = dict(scour=dict(

@@ -98,17 +98,22 @@ properties:
     minimum: 0
     default: 0.25
   sea_length:
-    description: seaside reservoir length before the mound's seaside toe (the default of breakwater.x_toe)
+    description: >
+      seaside water length before the mound's seaside toe (the default of breakwater.x_toe):
+      default 0.15 m with reservoirs = particles (room for the feed and the weir), 0.06 m with
+      reservoirs = open (the open boundary's band and at least 2 h of clear water before the toe)
     type: number
     unit: m
     exclusiveMinimum: 0
-    default: 0.15
+    default_by_reservoirs: {particles: 0.15, open: 0.06}
   land_length:
-    description: landside basin length beyond the mound's landside toe
+    description: >
+      landside water length beyond the mound's landside toe: default 0.2 m with reservoirs =
+      particles, 0.08 m with reservoirs = open (the band and at least 2 h of clear water)
     type: number
     unit: m
     exclusiveMinimum: 0
-    default: 0.2
+    default_by_reservoirs: {particles: 0.2, open: 0.08}
   reservoirs:
     description: >
       how the two levels are held: particles (the seaside reservoir fed by an emitter and
