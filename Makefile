@@ -32,7 +32,7 @@ demo: setup
 	$(PY) -m scoursph.study.plots $(DEMO_OUT)/dam_break.h5 $(DEMO_OUT)/front.png
 
 test: setup
-	$(PY) -m pytest -q tests
+	$(PY) -m pytest -q --durations=25 tests
 
 # The development loop: everything but the modules marked slow (pytest -m "not slow").
 test-fast: setup

@@ -1,4 +1,6 @@
-"""pytest setup: tests/ on sys.path (for `scenes`), and a fixture restoring the thread count.
+"""pytest setup: tests/ on sys.path (for `scenes`), a fixture restoring the thread count, and
+the option --long that runs the tests marked long (ensembles at the study's spacing, tens of
+minutes on 2 cores; skipped otherwise, so that `make test` stays within CI's budget).
 
 OMP_WAIT_POLICY=PASSIVE (unless set): the engine opens several short parallel regions per
 step, and libgomp's default spin-waiting at their barriers makes 2-thread runs orders of
@@ -24,3 +26,16 @@ def restore_threads():
     before = set_threads(None)
     yield
     set_threads(before)
+
+
+def pytest_addoption(parser):
+    parser.addoption("--long", action="store_true", help="also run the tests marked long (tens of minutes)")
+
+
+def pytest_collection_modifyitems(config, items):
+    if config.getoption("--long"):
+        return
+    skip = pytest.mark.skip(reason="marked long: run with pytest --long")
+    for item in items:
+        if "long" in item.keywords:
+            item.add_marker(skip)

@@ -27,8 +27,10 @@ raised layer lowers it.  The three runs use the shipped 0.5 s start-up, with 5 k
 0.25 s, on two workers of one thread each.
 
 A and B1 run a second time with the levels held by open boundaries instead of the particle
-reservoirs (scour.reservoirs = open, the issue's test (c)), against the same reference and
-tolerances, each against its own A's hydrostatic error.
+reservoirs (scour.reservoirs = open, with its shorter water), against the same reference and
+tolerances, each against its own A's hydrostatic error; and B1's two scenes against each other:
+i_x and the seepage part of i_y within 3 % (the ensembles through a whole case:
+test_open_reservoirs_scour.py).
 """
 import json
 
@@ -135,3 +137,12 @@ def test_upward_gradient_against_laplace(compared, case):
     """The seepage part of i_y (i_y less A's hydrostatic error) within 5 % of Laplace."""
     r = compared[case]
     assert r["i_y"] - r["off"] == pytest.approx(r["lap_y"], rel=0.05), r
+
+
+@pytest.mark.parametrize("var", ["i_x", "i_y"])
+def test_open_boundaries_give_the_particle_reservoirs_gradients(compared, var):
+    """B1 with open boundaries against B1 with the particle reservoirs: i_x, and i_y less each
+    scene's hydrostatic error (its A's), within 3 %."""
+    part, opn = compared["B1"], compared["B1_open"]
+    a, b = (part[var], opn[var]) if var == "i_x" else (part[var] - part["off"], opn[var] - opn["off"])
+    assert b == pytest.approx(a, rel=0.03), (part, opn)
