@@ -505,7 +505,8 @@ def scour_scene(case: Mapping) -> dict:
         name=name,
         metadata=metadata,
         domain=dict(lo=[0.0, 0.0], hi=[box.x_end, box.top]),
-        particles=dict(spacing=dx, h_factor=float(spec["h_factor"])),
+        particles=dict(spacing=dx, h_factor=float(spec["h_factor"]),
+                       **({"jitter": dict(spec["lattice_jitter"])} if spec["lattice_jitter"]["amplitude"] > 0 else {})),
         gravity=[0.0, -G],
         materials=dict(
             water=dict(density=1000.0, sound_speed=float(spec["sound_speed"]), xsph=0.01,

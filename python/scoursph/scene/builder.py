@@ -513,6 +513,21 @@ def engine_key(message: str) -> str | None:
     return ENGINE_KEYS.get(word)
 
 
+def _jitter(cfg, arr: dict) -> None:
+    """particles.jitter: every water and soil particle moved from its lattice site by up to
+    amplitude dx in x and in y (uniform, numpy's PCG64 from seed, drawn in particle order); the
+    wall particles stay, so the geometry is the same in every realization.  At most dx / 4, a
+    particle stays inside its block (its site is dx / 2 inside)."""
+    j = cfg["particles"].get("jitter")
+    if not j or j["amplitude"] == 0:
+        return
+    moving = (arr["type"] == FLUID) | (arr["type"] == SOIL)
+    off = np.random.default_rng(j["seed"]).uniform(-1.0, 1.0, size=(int(moving.sum()), 2))
+    a = j["amplitude"] * cfg["particles"]["spacing"]
+    arr["x"][moving] += a * off[:, 0]
+    arr["y"][moving] += a * off[:, 1]
+
+
 def build_scene(cfg) -> tuple[dict, dict]:
     """Engine parameters and particle arrays of a resolved config."""
     dx = cfg["particles"]["spacing"]
@@ -531,6 +546,7 @@ def build_scene(cfg) -> tuple[dict, dict]:
     arr = ps.arrays()
     if not np.any((arr["type"] == FLUID) | (arr["type"] == SOIL)):
         raise ConfigError("blocks: the scene has no water or soil block")
+    _jitter(cfg, arr)
     g = list(cfg["gravity"])
     bf = cfg.get("body_force", [0.0, 0.0])
     # optional sections the config may lack: their schema defaults (config.section)

@@ -55,6 +55,17 @@ properties:
       spacing: {type: number, exclusiveMinimum: 0, description: "initial particle spacing dx [m]"}
       h_factor: {type: number, minimum: 1.0, maximum: 2.0, default: 1.2, description: "smoothing length h / dx [1]"}
       reorder_every: {type: integer, minimum: 1, default: 10, description: "sort particles by cell every N steps"}
+      jitter:
+        description: >
+          a random offset of every water and soil particle from its lattice site (walls stay), each
+          coordinate uniform in [-amplitude dx, amplitude dx], drawn from seed: one realization of
+          an ensemble (study.member_perturbation)
+        type: object
+        additionalProperties: false
+        required: [amplitude, seed]
+        properties:
+          amplitude: {type: number, minimum: 0, maximum: 0.25, description: "largest offset / dx [1]"}
+          seed: {type: integer, minimum: 0, description: "seed of the offsets' generator (numpy PCG64) [1]"}
   density:
     description: continuity (free-surface flows) or Shepard-normalised summation (confined flows)
     enum: [continuity, summation]

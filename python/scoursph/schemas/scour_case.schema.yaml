@@ -32,6 +32,17 @@ properties:
     unit: m
     exclusiveMinimum: 0
     default: 0.01
+  lattice_jitter:
+    description: >
+      the water and soil particles moved from their lattice sites by up to amplitude dx, drawn
+      from seed (particles.jitter of the scene): one member of an ensemble; amplitude 0, the default, none
+    type: object
+    additionalProperties: false
+    required: [amplitude, seed]
+    properties:
+      amplitude: {type: number, minimum: 0, maximum: 0.25, description: "largest offset / dx [1]"}
+      seed: {type: integer, minimum: 0, description: "seed of the offsets [1]"}
+    default: {amplitude: 0.0, seed: 0}
   h_factor:
     description: smoothing length h / dx (particles.h_factor of the scene)
     type: number
