@@ -43,6 +43,29 @@ def test_case_scenes_carry_axes_and_settings():
     assert st.swept_axes() == ["av_alpha"]
 
 
+def test_members_are_runs_with_their_perturbation():
+    """study.members = 3: runs <case>_m0..2; a scour scene's start-up spread evenly over its
+    nominal +- startup_jitter, the lattice jitter seeded seed + k; a dam break jittered only in
+    its lattice (a start-up jitter given for it is refused naming the key); one member: the case
+    itself, unperturbed."""
+    sc = _scour_study({"quantity": "scour"})
+    sc["study"].update(members=3, member_perturbation=dict(startup_jitter=0.02, lattice_jitter=0.1, seed=5))
+    st = Study(sc)
+    assert list(st.runs) == ["B1_m0", "B1_m1", "B1_m2"] and st.case_of("B1_m2") == "B1"
+    starts = [st.scenes[r]["metadata"]["scour"]["overflow_start"] for r in st.runs]
+    assert starts == pytest.approx([0.48, 0.50, 0.52])
+    assert [st.scenes[r]["particles"]["jitter"] for r in st.runs] == [dict(amplitude=0.1, seed=s) for s in (5, 6, 7)]
+    assert st.member_info["B1_m0"] == dict(member=0, seed=5, startup_offset=pytest.approx(-0.02))
+    assert st.axis_values("B1_m1") == st.axis_values("B1") and st.scenes["B1_m1"]["name"] == "B1_m1"
+    db = Study(study(design="cases", cases={"a": {"spacing": 0.04}}, members=2))
+    assert list(db.runs) == ["a_m0", "a_m1"] and db.scenes["a_m1"]["particles"]["jitter"] == dict(amplitude=0.1, seed=1)
+    with pytest.raises(ConfigError, match="^study.member_perturbation.startup_jitter: only a scour scene"):
+        Study(study(design="cases", cases={"a": {"spacing": 0.04}}, members=2,
+                    member_perturbation=dict(startup_jitter=0.01)))
+    one = Study(study(design="cases", cases={"a": {"spacing": 0.04}}))
+    assert list(one.runs) == ["a"] and "jitter" not in one.scenes["a"]["particles"]
+
+
 def test_scene_refusals_name_the_study_key():
     with pytest.raises(ConfigError, match=r"^study.axes.head_difference: case dx0.04_h0.05: .*scour: unknown key"):
         Study(study(design="full_factorial", axes={"spacing": [0.04], "head_difference": [0.05]}))
@@ -69,14 +92,55 @@ def test_reduce_keeps_failed_and_missing_cases(tmp_path):
     cases = {"a": {"spacing": 0.02}, "b": {"spacing": 0.01}, "c": {"spacing": 0.005}}
     paths = {"a": _case(tmp_path, "a", 0.02), "b": _case(tmp_path, "b", 0.01, "unstable", n=2)}
     ds = reduce_cases(paths, cases, study="t")
-    assert ds["Z"].dims == ("case", "time") and list(ds["case"].values) == ["a", "b", "c"]
-    assert list(ds["status"].values) == ["completed", "unstable", "missing"]
+    assert ds["Z"].dims == ("case", "member", "time") and list(ds["case"].values) == ["a", "b", "c"]
+    assert ds.sizes["member"] == 1 and list(ds["status"].values) == ["completed", "unstable", "missing"]
     assert ds["spacing"].attrs["units"] == "m" and ds["spacing"].values.tolist() == [0.02, 0.01, 0.005]
-    assert ds["Z"].attrs["units"] == "1" and math.isnan(ds["Z"].sel(case="b").values[-1])
+    assert ds["Z"].attrs["units"] == "1" and math.isnan(ds["Z"].sel(case="b").values[0, -1])
     rows = summary_table(ds)
     assert [r["status"] for r in rows] == ["completed", "unstable", "missing"]
     assert rows[1]["message"] == "boom" and "no measurement" in rows[2]["message"]
     assert rows[0]["particle_steps_per_s"] == 500.0 and math.isnan(rows[2]["front_error"])
+    assert not any(k.endswith(("_std", "_ci_lo", "_mean")) for k in rows[0])    # one member: no statistics
+
+
+def _member(tmp_path, name, k, error, t0=0.0, status="completed"):
+    p = _case(tmp_path, f"{name}_m{k}", 0.01, status)
+    with xr.open_dataset(p, engine="h5netcdf") as f:
+        ds = f.load()
+    ds["front_error"] = ((), error, ds["front_error"].attrs)
+    ds = ds.assign_coords(time=("time", ds["time"].values + t0, ds["time"].attrs))
+    ds["Z"] = ds["Z"] + k
+    ds.attrs.update(case=name, member=k, member_seed=k, member_startup_offset=t0)
+    return write_netcdf(ds, tmp_path / f"{name}_m{k}.nc")
+
+
+def test_reduce_stacks_members_with_their_statistics(tmp_path):
+    """Three members of case a (front_error 1, 2, 4; Z shifted by k, the last member's frames
+    0.05 s later), two of b, one of them unstable: dims (case, member, time), the members on the
+    first member's times, mean, std and the t interval over the completed members only, CF
+    attributes, the summary's row per case with the statistics."""
+    from scoursph.study.statistics import ensemble_summary
+    paths = {"a_m0": _member(tmp_path, "a", 0, 1.0), "a_m1": _member(tmp_path, "a", 1, 2.0),
+             "a_m2": _member(tmp_path, "a", 2, 4.0, t0=0.05),
+             "b_m0": _member(tmp_path, "b", 0, 1.0), "b_m1": _member(tmp_path, "b", 1, 9.0, status="unstable")}
+    runs = {"a_m0": ("a", 0), "a_m1": ("a", 1), "a_m2": ("a", 2), "b_m0": ("b", 0), "b_m1": ("b", 1)}
+    ds = reduce_cases(paths, {"a": {"spacing": 0.01}, "b": {"spacing": 0.01}}, study="t", runs=runs)
+    assert ds["Z"].dims == ("case", "member", "time") and ds.sizes["member"] == 3
+    assert list(ds["status"].values) == ["completed", "1 of 2 members completed"]
+    assert ds["member_status"].sel(case="b").values.tolist()[:2] == ["completed", "unstable"]
+    z2 = ds["Z"].sel(case="a", member=2).values                    # Z = 2 + (t - 0.05) / 0.1 on a's times
+    assert z2[1] == pytest.approx(2.5) and math.isnan(z2[0])
+    want = ensemble_summary([1.0, 2.0, 4.0])
+    got = {s: float(ds[f"front_error_{s}"].sel(case="a")) for s in ("mean", "std", "ci_lo", "ci_hi")}
+    assert got == pytest.approx({s: want[s] for s in got})
+    assert float(ds["front_error_mean"].sel(case="b")) == 1.0          # the unstable member left out
+    assert math.isnan(float(ds["front_error_std"].sel(case="b")))
+    assert ds["Z_mean"].dims == ("case", "time") and ds["Z_mean"].attrs["cell_methods"] == "member: mean"
+    assert ds["front_error_std"].attrs["cell_methods"] == "member: standard_deviation"
+    assert "boot" not in " ".join(ds.data_vars)                        # fewer than 5 members
+    rows = summary_table(ds)
+    assert rows[0]["front_error"] == pytest.approx(7.0 / 3.0) and rows[0]["front_error_ci_hi"] == pytest.approx(want["ci_hi"])
+    assert "front_error_mean" not in rows[0]
 
 
 def _scour_study(measure: dict) -> dict:

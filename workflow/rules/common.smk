@@ -43,10 +43,12 @@ except ConfigError as e:
     raise WorkflowError(f"config error: {e}") from None
 
 CASES = list(STUDY.cases)
+# the runs: each case's members (<case>_m<k>; the case itself with study.members = 1)
+RUNS = list(STUDY.runs)
 STUDY_FIGURES = [f"results/figures/{name}.png" for name in STUDY.figure_names()]
-# scour studies: per-case snapshots of the fields (rule snapshots)
+# scour studies: per-case snapshots of the fields (rule snapshots), of each case's first member
 SNAPSHOTS = (
-    [f"results/figures/snapshots/{c}.png" for c in CASES]
+    [f"results/figures/snapshots/{r}.png" for r, (c, k) in STUDY.runs.items() if k == 0]
     if config["measure"]["quantity"] == "scour"
     else []
 )
@@ -61,15 +63,19 @@ localrules:
 
 
 wildcard_constraints:
-    case="|".join(map(re.escape, CASES)),
+    case="|".join(map(re.escape, RUNS)),
 
 
 def case_signature(wildcards):
-    """What a case's scene depends on (a change reruns it): base scene, study-wide set, axes."""
+    """What a run's scene depends on (a change reruns it): base scene, study-wide set, axes,
+    member."""
     s = config["study"]
     return json.dumps(
         dict(
-            scene=s["scene"], set=s.get("set", {}), values=STUDY.cases[wildcards.case]
+            scene=s["scene"],
+            set=s.get("set", {}),
+            values=STUDY.cases[STUDY.case_of(wildcards.case)],
+            member=STUDY.member_info[wildcards.case],
         ),
         sort_keys=True,
     )
@@ -81,6 +87,11 @@ def reference_input(wildcards):
 
 def case_values(wildcards):
     return STUDY.axis_values(wildcards.case)
+
+
+def run_member(wildcards):
+    """The run's case and member description (member, seed, startup_offset)."""
+    return dict(case=STUDY.case_of(wildcards.case), **STUDY.member_info[wildcards.case])
 
 
 def case_dir(wildcards):

@@ -1,10 +1,10 @@
-# All cases -> results/study.nc (dims case, time) and the tidy summary results/summary.csv.
+# All runs -> results/study.nc (dims case, member, time; the members' statistics over case, time) and the tidy summary results/summary.csv.
 
 
 rule reduce:
     input:
-        measures=expand("results/cases/{case}/measure.nc", case=CASES),
-        summaries=expand("results/cases/{case}/run.json", case=CASES),
+        measures=expand("results/cases/{case}/measure.nc", case=RUNS),
+        summaries=expand("results/cases/{case}/run.json", case=RUNS),
     output:
         nc="results/study.nc",
         csv=report(
@@ -18,6 +18,7 @@ rule reduce:
     params:
         cases={c: STUDY.axis_values(c) for c in CASES},
         order=CASES,
+        runs={r: list(ck) for r, ck in STUDY.runs.items()},
         study=STUDY.name,
     script:
         "../scripts/reduce.py"

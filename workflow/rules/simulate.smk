@@ -1,5 +1,5 @@
-# Per case: the resolved scene config, the run (resumed from its checkpoint when there is
-# one), and its measurement as netCDF.
+# Per run (a case's member): the resolved scene config, the run (resumed from its checkpoint
+# when there is one), and its measurement as netCDF.
 
 
 rule scene:
@@ -62,6 +62,7 @@ rule measure:
     threads: 1
     params:
         values=case_values,
+        member=run_member,
         measure=config["measure"],
     script:
         "../scripts/measure.py"

@@ -13,7 +13,8 @@ if "reference" in snakemake.input.keys():  # the quantity's reference file, reso
     measure["reference"] = snakemake.input.reference
 try:
     ds = measure_case(snakemake.input.h5, snakemake.input.summary, snakemake.wildcards.case,
-                      snakemake.params.values, measure, study=snakemake.config["study"]["name"])
+                      snakemake.params.values, measure, study=snakemake.config["study"]["name"],
+                      member=snakemake.params.member)
 except OutputNotFinished as e:
     print(f"measure {snakemake.wildcards.case}: {e}", file=log)
     log.close()

@@ -1,4 +1,4 @@
-"""Rule scene: write one case's resolved scene config (scoursph.study.design)."""
+"""Rule scene: write one run's resolved scene config (scoursph.study.design)."""
 import sys
 
 from scoursph.errors import ConfigError
@@ -13,6 +13,6 @@ case = snakemake.wildcards.case
 try:
     Simulation(study.scenes[case])
 except ConfigError as e:
-    raise ConfigError(f"case {case} {study.cases[case]}: {e}") from None
+    raise ConfigError(f"case {case} {study.cases[study.case_of(case)]}: {e}") from None
 path = study.write_case(case, snakemake.output.config)
-print(f"case {snakemake.wildcards.case}: {study.cases[snakemake.wildcards.case]} -> {path}", file=log)
+print(f"case {case}: {study.cases[study.case_of(case)]} -> {path}", file=log)

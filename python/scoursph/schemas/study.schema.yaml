@@ -141,6 +141,39 @@ properties:
         description: named cases (design cases), name -> axis values
         propertyNames: {type: string, pattern: "^(?!\\.\\.?$)[A-Za-z0-9_.+-]+$", description: "a case name: letters, digits and _ . + - (its directory results/cases/<name>), not . or .."}
         additionalProperties: {$ref: "#/$defs/axis_values"}
+      members:
+        type: integer
+        minimum: 1
+        maximum: 100
+        default: 1
+        description: >
+          realizations of every case (an ensemble), each an ordinary run <case>_m<k>, k = 0..N-1,
+          differing as member_perturbation says; 1: the case's nominal run alone, unperturbed
+      member_perturbation:
+        type: object
+        additionalProperties: false
+        default: {}
+        description: what differs between the members of a case (members > 1)
+        properties:
+          startup_jitter:
+            type: number
+            minimum: 0
+            maximum: 0.5
+            default: 0.02
+            description: >
+              the seepage start-up (scour.seepage_time) of the members evenly spread over its
+              nominal value +- this [s]; scour scenes only (0 for other scenes)
+          lattice_jitter:
+            type: number
+            minimum: 0
+            maximum: 0.25
+            default: 0.1
+            description: water and soil particles moved from their lattice sites by up to this x dx [1] (particles.jitter)
+          seed:
+            type: integer
+            minimum: 0
+            default: 0
+            description: member k's particles.jitter seed is seed + k [1]
   simulate:
     type: object
     additionalProperties: false

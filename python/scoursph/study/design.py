@@ -12,6 +12,12 @@ A case's id carries its axis values (``dx0.01_alpha0.1``) unless the case is nam
 config is the base scene with the study-wide ``set`` overrides, then the axis values, then
 ``name`` = the case id, resolved and validated by the package (config.resolve_config): a bad
 value raises :class:`ConfigError` naming the study key, before anything runs.
+
+Ensembles: with ``study.members`` = N > 1 every case runs as N members ``<case>_m<k>``, each an
+ordinary run whose scene differs by ``study.member_perturbation`` (:func:`member_settings`): the
+seepage start-up of a scour scene spread evenly over its nominal value +- startup_jitter, and the
+particles moved off their lattice sites (particles.jitter, seed + k).  With N = 1 the run is the
+case itself, unperturbed.
 """
 from __future__ import annotations
 
@@ -119,8 +125,43 @@ def _scene_key_owner(err: ConfigError, values: Mapping[str, Any], settings: Mapp
     return best
 
 
-def case_scene(study: Mapping, values: Mapping[str, Any], case: str, root: Path = Path(".")) -> dict:
-    """The resolved, validated scene config of one case (``name`` = case id)."""
+def _perturbation_defaults() -> dict:
+    """study.member_perturbation's defaults (the study schema's)."""
+    import yaml
+    props = yaml.safe_load(study_schema_text())["properties"]["study"]["properties"]["member_perturbation"]
+    return {k: v["default"] for k, v in props["properties"].items()}
+
+
+def member_settings(study: Mapping, k: int, scour: bool, nominal_startup: float | None) -> dict:
+    """Member k's perturbation of its case (members > 1): {dotted scene key: value}, and what
+    identifies it (member, seed, startup_offset [s]).  Start-up offsets evenly spaced over
+    [-startup_jitter, +startup_jitter] (member k of N at -j + 2 j k / (N - 1)); lattice seed
+    member_perturbation.seed + k."""
+    n = int(study.get("members", 1))
+    given = study.get("member_perturbation") or {}
+    pert = {**_perturbation_defaults(), **given}
+    if n == 1:
+        return dict(settings={}, member=0, seed=None, startup_offset=0.0)
+    if not scour and "startup_jitter" in given and given["startup_jitter"] > 0:
+        raise ConfigError("study.member_perturbation.startup_jitter: only a scour scene has a seepage start-up "
+                          "(scour.seepage_time) to jitter; set it to 0 for this scene")
+    j = float(pert["startup_jitter"]) if scour else 0.0
+    offset = -j + 2.0 * j * k / (n - 1)
+    seed = int(pert["seed"]) + k
+    jitter = dict(amplitude=float(pert["lattice_jitter"]), seed=seed)
+    settings = {"scour.lattice_jitter" if scour else "particles.jitter": jitter}
+    if scour and j > 0:
+        if offset + nominal_startup <= 0:
+            raise ConfigError(f"study.member_perturbation.startup_jitter: {j} s would give member {k} a start-up of "
+                              f"{nominal_startup + offset:g} s (nominal {nominal_startup:g} s)")
+        settings["scour.seepage_time"] = round(nominal_startup + offset, 12)
+    return dict(settings=settings, member=k, seed=seed, startup_offset=offset)
+
+
+def case_scene(study: Mapping, values: Mapping[str, Any], case: str, root: Path = Path("."),
+               member: int = 0) -> tuple[dict, dict]:
+    """The resolved, validated scene config of one run (``name`` = its run id) and its member
+    description (member_settings without the settings)."""
     base = Path(study["scene"])
     base = base if base.is_absolute() else root / base
     try:
@@ -141,15 +182,28 @@ def case_scene(study: Mapping, values: Mapping[str, Any], case: str, root: Path 
         if a == "permeability" and "scour" in raw:
             v = {"value": v, "unit": "m/s"}
         raw = _set_key(raw, key, v)
-    if "scour" in raw:
-        raw["scour"]["name"] = case
+    scour = "scour" in raw
+    if scour:
+        from ..scene.breakwater import scour_defaults
+        nominal = float(raw["scour"].get("seepage_time", scour_defaults()["seepage_time"]))
+    m = member_settings(study, member, scour, nominal if scour else None)
+    for k, v in m.pop("settings").items():
+        raw = _set_key(raw, k, v)
+    name = run_id(case, member, int(study.get("members", 1)))
+    if scour:
+        raw["scour"]["name"] = name
     else:
-        raw["name"] = case
+        raw["name"] = name
     try:
-        return resolve_config(raw)
+        return resolve_config(raw), m
     except ConfigError as e:
         owner = _scene_key_owner(e, values, study.get("set") or {}, where)
         raise ConfigError(f"{owner}: case {case}: scene {base.name} refuses it: {e}") from None
+
+
+def run_id(case: str, member: int, members: int) -> str:
+    """A run's id: the case's with one member, else <case>_m<k>."""
+    return case if members == 1 else f"{case}_m{member}"
 
 
 class Study:
@@ -165,11 +219,26 @@ class Study:
         for a in self.axes:
             if a not in AXES:
                 raise ConfigError(f"study.axes.{a}: unknown axis (known: {', '.join(AXES)})")
-        self.scenes = {c: case_scene(s, v, c, self.root) for c, v in self.cases.items()}
+        self.members = int(s.get("members", 1))
+        self.runs: dict[str, tuple[str, int]] = {}     # run id -> (case, member)
+        self.scenes, self.member_info = {}, {}
+        for c, v in self.cases.items():
+            for k in range(self.members):
+                r = run_id(c, k, self.members)
+                if r in self.runs or (self.members > 1 and r in self.cases):
+                    raise ConfigError(f"study.cases.{c}: its member run {r} has the name of another case")
+                self.runs[r] = (c, k)
+                self.scenes[r], self.member_info[r] = case_scene(s, v, c, self.root, member=k)
+
+    def case_of(self, run: str) -> str:
+        """The case a run (an ensemble member) belongs to."""
+        return self.runs[run][0]
 
     def axis_values(self, case: str) -> dict:
-        """Every study axis's value in a case: its own, else the resolved scene's (None if the
-        scene has no such key)."""
+        """Every study axis's value in a case (or in the case of a run): its own, else the
+        resolved scene's (None if the scene has no such key)."""
+        if case not in self.cases:
+            case = self.case_of(case)
         out = {}
         for a in self.axes:
             if a in self.cases[case]:
@@ -179,8 +248,9 @@ class Study:
         return out
 
     def _scene_value(self, case: str, axis: str):
-        """An axis's value in a case's resolved scene (a scour scene's from its metadata)."""
-        scene, ax = self.scenes[case], AXES[axis]
+        """An axis's value in a case's resolved scene (its first member's; a scour scene's from
+        its metadata)."""
+        scene, ax = self.scenes[run_id(case, 0, self.members)], AXES[axis]
         paths = [ax.key.split(".")]
         if ax.scour_key and "scour" in (scene.get("metadata") or {}):
             paths.insert(0, ["metadata"] + ax.scour_key.split("."))
@@ -209,13 +279,15 @@ class Study:
             names.append("convergence")
         return names
 
-    def write_case(self, case: str, path: str | Path) -> Path:
-        """Write a case's resolved scene config (rerun by hand: scoursph run PATH)."""
+    def write_case(self, run: str, path: str | Path) -> Path:
+        """Write a run's resolved scene config (rerun by hand: scoursph run PATH)."""
         p = Path(path)
         p.parent.mkdir(parents=True, exist_ok=True)
+        case, k = self.runs[run]
         axes = ", ".join(f"{a} = {_fmt(v)} {AXES[a].units}" for a, v in self.cases[case].items())
-        head = f"# case {case} of study {self.name}: {axes}\n# rerun: python -m scoursph run {p}\n"
-        p.write_text(head + dump_config(self.scenes[case]))
+        member = "" if self.members == 1 else f", member {k} of {self.members} {self.member_info[run]}"
+        head = f"# case {case} of study {self.name}: {axes}{member}\n# rerun: python -m scoursph run {p}\n"
+        p.write_text(head + dump_config(self.scenes[run]))
         return p
 
 

@@ -85,8 +85,9 @@ def label_from_attrs(da) -> str:
 
 
 def _scalar_measures(ds) -> list[str]:
+    from .reduce import is_statistic
     return [v for v in ds.data_vars if ds[v].dims == ("case",) and v not in COST_VARS
-            and ds[v].dtype.kind == "f"]
+            and ds[v].dtype.kind == "f" and not is_statistic(v)]
 
 
 def _groups(ds, axis: str) -> dict[str, list[int]]:
@@ -313,8 +314,9 @@ def study_figures(study_nc: str | os.PathLike, ref_csv: str | os.PathLike | None
     import matplotlib.pyplot as plt
     import xarray as xr
 
+    from .reduce import case_means
     with xr.open_dataset(study_nc, engine="h5netcdf") as f:
-        ds = f.load()
+        ds = case_means(f.load())      # a case's members shown by their mean
     draw = {"front": lambda o: _front(plt, ds, ref_csv, o), "sensitivity": lambda o: _sensitivity(plt, ds, o),
             "convergence": lambda o: _convergence(plt, ds, o),
             "scour_series": lambda o: _scour_series(plt, ds, o), "scour_sd_sw": lambda o: _scour_sd_sw(plt, ds, o),

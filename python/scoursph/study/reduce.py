@@ -1,11 +1,12 @@
 """Per-case measurements of a study and their reduction to one dataset (the workflow's
 ``measure`` and ``reduce`` rules).
 
-Each case becomes an ``xarray.Dataset`` over ``time`` with CF attributes (``units`` as UDUNITS
-strings, ``long_name``), the case's axis values as scalar coordinates, and its run status.
-:func:`reduce_cases` stacks them along ``case`` (dims (case, time)), and :func:`summary_table`
-gives one tidy row per case; a case that went unstable or has no measurement is kept with its
-status (never dropped).
+Each run (a case's member) becomes an ``xarray.Dataset`` over ``time`` with CF attributes
+(``units`` as UDUNITS strings, ``long_name``), the case's axis values as scalar coordinates, and
+its run status.  :func:`reduce_cases` stacks them along ``member`` and ``case`` (dims (case,
+member, time)) and adds the members' statistics (mean, spread, 95 % intervals of the mean);
+:func:`case_means` is the view by case, and :func:`summary_table` gives one tidy row per case; a
+run that went unstable or has no measurement is kept with its status (never dropped).
 
 Dam break (quantity ``dam_break_front``): the surge front Z = z/a against T = t sqrt(g/a) per
 frame and its largest relative error against Martin & Moyce (1952), as measure.dam_break.front_error
@@ -28,6 +29,7 @@ from ..measure.dam_break import dambreak_scales, front_error, front_position, lo
 from ..engine.reader import open_finished
 from ..scene.config import config_hash
 from .design import AXES, axis_attrs
+from .statistics import BOOTSTRAP_MIN, CONFIDENCE, ensemble_summary
 
 STATUS_OK = "completed"
 
@@ -87,9 +89,11 @@ QUANTITIES = {  # quantity -> (function, the measure keys it takes)
 
 
 def measure_case(h5: str | os.PathLike, run_summary: str | os.PathLike, case: str, values: Mapping,
-                 measure: Mapping, study: str = "") -> xr.Dataset:
-    """The measurement of one case: the quantity of ``measure`` (the study config's section),
-    the run's summary (status, wall time, particles, steps) and the axis values as coordinates."""
+                 measure: Mapping, study: str = "", member: Mapping | None = None) -> xr.Dataset:
+    """The measurement of one run ``case``: the quantity of ``measure`` (the study config's
+    section), the run's summary (status, wall time, particles, steps), the axis values as
+    coordinates and, for an ensemble member, ``member`` (design.member_settings: its case,
+    member number, seed and start-up offset) as attributes."""
     run = open_finished(h5)  # first: an output its run did not close is refused with the reason
     summ = json.loads(Path(run_summary).read_text())
     q = measure["quantity"]
@@ -104,7 +108,11 @@ def measure_case(h5: str | os.PathLike, run_summary: str | os.PathLike, case: st
     ds["particle_spacing"] = _var((), float(dx), "m", "particle spacing")
     ds.attrs.update(case=case, study=study, quantity=q, status=summ["status"], message=summ.get("message", ""),
                     source="scoursph SPH engine", history=_history("measure"),
-                    config_hash=config_hash(run.config), axes=" ".join(values))
+                    config_hash=config_hash(run.config), axes=" ".join(values), run=case, member=0)
+    if member:
+        ds.attrs.update(case=member["case"], member=int(member["member"]),
+                        member_seed=-1 if member.get("seed") is None else int(member["seed"]),
+                        member_startup_offset=float(member.get("startup_offset", 0.0)))
     return ds
 
 
@@ -115,62 +123,151 @@ def _axis_value(axis: str, v):
     return "" if v is None else str(v)
 
 
-def _missing(case: str, values: Mapping, why: str) -> xr.Dataset:
-    ds = xr.Dataset(attrs=dict(case=case, status="missing", message=why))
+def _missing(case: str, values: Mapping, why: str, run: str | None = None, member: int = 0) -> xr.Dataset:
+    ds = xr.Dataset(attrs=dict(case=case, status="missing", message=why, run=run or case, member=member))
     for a, v in values.items():
         ds.coords[a] = xr.Variable((), _axis_value(a, v), attrs=axis_attrs(a))
     return ds
 
 
-def reduce_cases(paths: Mapping[str, str | os.PathLike], cases: Mapping[str, Mapping], study: str = "") -> xr.Dataset:
-    """All cases in one dataset with dims (case, time); axes as coordinates over ``case``.
+def _load(path, case: str, values: Mapping, run: str, member: int) -> xr.Dataset:
+    if path is None or not Path(path).exists():
+        return _missing(case, values, f"no measurement {path}", run, member)
+    try:
+        with xr.open_dataset(path, engine="h5netcdf") as f:
+            return f.load()
+    except (OSError, ValueError) as e:
+        return _missing(case, values, f"unreadable measurement {path}: {e}", run, member)
 
-    ``paths`` maps a case to its measurement netCDF; a case of ``cases`` without one (or with an
-    unreadable file) is kept as status ``missing``.  ``status`` and ``message`` are variables
-    over ``case``."""
-    parts = []
-    for case, values in cases.items():
-        p = paths.get(case)
-        if p is None or not Path(p).exists():
-            parts.append(_missing(case, values, f"no measurement {p}"))
-            continue
-        try:
-            with xr.open_dataset(p, engine="h5netcdf") as f:
-                parts.append(f.load())
-        except (OSError, ValueError) as e:
-            parts.append(_missing(case, values, f"unreadable measurement {p}: {e}"))
+
+def _on_time(ds: xr.Dataset, time) -> xr.Dataset:
+    """A member's time series on its case's first member's output times (linear in time; NaN
+    outside the member's own): start-up jitter shifts a member's frames against the overtopping."""
+    if time is None or "time" not in ds.dims or np.array_equal(ds["time"].values, time.values):
+        return ds
+    return ds.interp(time=time.values)
+
+
+def reduce_cases(paths: Mapping[str, str | os.PathLike], cases: Mapping[str, Mapping], study: str = "",
+                 runs: Mapping[str, Sequence] | None = None) -> xr.Dataset:
+    """All runs in one dataset with dims (case, member, time); axes as coordinates over ``case``.
+
+    ``paths`` maps a run to its measurement netCDF, ``runs`` a run to its (case, member) (default:
+    each case its one run of the same name); a run without a readable measurement is kept as
+    status ``missing``.  ``member_status`` and ``member_message`` are over (case, member), the
+    case's ``status`` over case (its one member's, else ``completed`` when every member
+    completed, else how many did).
+    A member's time series are put on its case's first member's times (_on_time).  Each float
+    variable v over member gets the members' statistics (statistics.ensemble_summary) over its
+    completed members: v_mean, v_std, v_ci_lo, v_ci_hi and, with 5 or more members,
+    v_boot_lo, v_boot_hi."""
+    runs = dict(runs) if runs is not None else {c: (c, 0) for c in cases}
     axes = list(dict.fromkeys(a for v in cases.values() for a in v))
-    stacked = []
-    for ds in parts:
-        d = ds.copy()
-        status, message = d.attrs.get("status", "missing"), d.attrs.get("message", "")
-        d["status"] = _var((), status, "1", "run status (completed, or why it stopped)")
-        d["message"] = _var((), message, "1", "diagnostic of a run that stopped")
-        d.attrs = {}
-        d = d.drop_vars([a for a in axes if a in d.coords]).expand_dims(case=[ds.attrs["case"]])
+    per_case, refs = [], []
+    for case, values in cases.items():
+        mine = sorted(((k, r) for r, (c, k) in runs.items() if c == case))
+        members, ref_time = [], None
+        for k, r in mine:
+            ds = _load(paths.get(r), case, values, r, k)
+            refs.append(ds)
+            d = ds.copy()
+            d["member_status"] = _var((), d.attrs.get("status", "missing"), "1", "run status of the member")
+            d["member_message"] = _var((), d.attrs.get("message", ""), "1", "diagnostic of a member that stopped")
+            d["member_seed"] = _var((), int(ds.attrs.get("member_seed", -1)), "1", "seed of the member's lattice jitter (-1: none)")
+            d["member_startup_offset"] = _var((), float(ds.attrs.get("member_startup_offset", 0.0)), "s",
+                                              "offset of the member's seepage start-up from the nominal")
+            d.attrs = {}
+            d = d.drop_vars([a for a in axes if a in d.coords])
+            if ref_time is None and "time" in d.dims:
+                ref_time = d["time"]
+            members.append(_on_time(d, ref_time).expand_dims(member=[k]))
+        c = xr.concat(members, dim="member", join="outer", combine_attrs="drop", coords="minimal",
+                      compat="override", data_vars="all").expand_dims(case=[case])
+        done = int(np.sum(c["member_status"].values == STATUS_OK))
+        status = (str(c["member_status"].values.ravel()[0]) if len(mine) == 1 else
+                  STATUS_OK if done == len(mine) else f"{done} of {len(mine)} members completed")
+        c["status"] = xr.Variable(("case",), [status])
+        c["message"] = xr.Variable(("case",), ["; ".join(m for m in c["member_message"].values.ravel().astype(str) if m)])
         for a in axes:  # axes as coordinates over case (NaN / "" where a case has no value)
-            v = ds.coords[a].values if a in ds.coords else _axis_value(a, None)
-            d.coords[a] = xr.Variable(("case",), [v], attrs=axis_attrs(a))
-        stacked.append(d)
-    out = xr.concat(stacked, dim="case", join="outer", combine_attrs="drop", coords="minimal",
+            v = next((m.coords[a].values for m in refs[-len(mine):] if a in m.coords), _axis_value(a, None))
+            c.coords[a] = xr.Variable(("case",), [v], attrs=axis_attrs(a))
+        per_case.append(c)
+    out = xr.concat(per_case, dim="case", join="outer", combine_attrs="drop", coords="minimal",
                     compat="override", data_vars="all")
     out["case"].attrs.update(long_name="case id")
-    out["status"].attrs.update(units="1", long_name="run status (completed, or why it stopped)")
-    out["message"].attrs.update(units="1", long_name="diagnostic of a run that stopped")
-    ref = next((p for p in parts if p.attrs.get("status") not in (None, "missing")), None)
+    out["member"].attrs.update(long_name="ensemble member", units="1")
+    out["status"].attrs.update(units="1", long_name="run status of the case (completed, or how many members did)")
+    out["message"].attrs.update(units="1", long_name="diagnostics of members that stopped")
+    ref = next((p for p in refs if p.attrs.get("status") not in (None, "missing")), None)
     for k in ("units", "long_name"):
         for v in out.variables:
-            src = next((p[v].attrs for p in parts if v in p.variables and p[v].attrs), None)
+            src = next((p[v].attrs for p in refs if v in p.variables and p[v].attrs), None)
             if src and k in src:
                 out[v].attrs[k] = src[k]
+    _add_member_statistics(out)
     out.attrs.update(study=study, source="scoursph SPH engine", history=_history("reduce"),
                      quantity=ref.attrs.get("quantity", "") if ref is not None else "",
-                     cases=" ".join(cases), axes=" ".join(axes))
+                     cases=" ".join(cases), axes=" ".join(axes), members=int(out.sizes["member"]),
+                     confidence=CONFIDENCE)
     return out
 
 
+STATISTICS = (("mean", "ensemble mean", "member: mean"),
+              ("std", "ensemble standard deviation", "member: standard_deviation"),
+              ("ci_lo", "lower bound of the 95 % interval of the ensemble mean (Student t)", "member: mean"),
+              ("ci_hi", "upper bound of the 95 % interval of the ensemble mean (Student t)", "member: mean"),
+              ("boot_lo", "lower bound of the 95 % bootstrap percentile interval of the ensemble mean", "member: mean"),
+              ("boot_hi", "upper bound of the 95 % bootstrap percentile interval of the ensemble mean", "member: mean"))
+NOT_STATISTICS = ("member_seed", "member_startup_offset")
+
+
+def is_statistic(name: str) -> bool:
+    """Whether a study variable is a members' statistic of another (v_mean, v_std, ...)."""
+    return any(name.endswith(f"_{s}") for s, _, _ in STATISTICS)
+
+
+def _add_member_statistics(ds: xr.Dataset) -> None:
+    """v_mean, v_std, v_ci_lo, v_ci_hi (and v_boot_* with 5 or more members) of every float
+    variable v over member, from its completed members."""
+    ok = ds["member_status"] == STATUS_OK
+    boot = ds.sizes["member"] >= BOOTSTRAP_MIN
+    for v in [v for v in ds.data_vars if "member" in ds[v].dims and ds[v].dtype.kind == "f" and v not in NOT_STATISTICS]:
+        da = ds[v].where(ok).transpose(..., "member")
+        flat = da.values.reshape(-1, da.shape[-1])
+        rows = [ensemble_summary(x) for x in flat]
+        dims = tuple(d for d in da.dims if d != "member")
+        for stat, name, method in STATISTICS:
+            if stat.startswith("boot") and not boot:
+                continue
+            vals = np.array([r[stat] for r in rows], float).reshape(da.shape[:-1])
+            attrs = dict(units=ds[v].attrs.get("units", ""), cell_methods=method,
+                         long_name=f"{ds[v].attrs.get('long_name', v)}, {name}")
+            ds[f"{v}_{stat}"] = xr.Variable(dims, vals, attrs=attrs)
+
+
+def case_means(ds: xr.Dataset) -> xr.Dataset:
+    """The study dataset over (case, time) with each member variable replaced by its members'
+    mean (v_mean) and the statistics kept beside it: what the figures, the summary table and the
+    report show for a case."""
+    if "member" not in ds.dims:
+        return ds
+    out = ds.copy()
+    for v in [v for v in ds.data_vars if "member" in ds[v].dims]:
+        if f"{v}_mean" in ds:
+            out[v] = ds[f"{v}_mean"].assign_attrs({k: x for k, x in ds[v].attrs.items()})
+        else:
+            out = out.drop_vars(v)
+    return out.drop_dims("member", errors="ignore")
+
+
 def summary_table(ds: xr.Dataset, summaries: Mapping[str, str | os.PathLike] | None = None) -> list[dict]:
-    """One row per case: axis values, status, the scalar measurements and the run's cost."""
+    """One row per case: axis values, status, the scalar measurements (the members' means, with
+    their statistics v_std, v_ci_lo, ... when the case has several members) and the run's cost
+    (a member's mean)."""
+    many = ds.sizes.get("member", 1) > 1
+    ds = case_means(ds)
+    stats = [s for s, _, _ in STATISTICS if many and s != "mean"]   # v itself is the mean
+    ds = ds.drop_vars([v for v in ds.data_vars if is_statistic(v) and not any(v.endswith(f"_{s}") for s in stats)])
     axes = ds.attrs.get("axes", "").split()
     rows = []
     for k, case in enumerate(ds["case"].values):
