@@ -1,5 +1,6 @@
 # Smoke study of the scour pipeline (tests/workflow/test_smoke.py): cases A and B1 at a spacing
-# of 0.02 m with 0.1 s of seepage and 0.2 s of overtopping, a CI-sized run of the scour pipeline.
+# of 0.02 m with 0.1 s of seepage and 0.2 s of overtopping, two members each (start-up 0.08 and
+# 0.12 s, lattice jitter seeds 0 and 1), a CI-sized run of the scour pipeline with its ensembles.
 # snakemake --cores 2 --configfile config/smoke_scour.yaml
 study:
   name: smoke_scour
@@ -12,6 +13,7 @@ study:
   cases:
     A:  {head_difference: 0.0,  countermeasure: none, spacing: 0.02}
     B1: {head_difference: 0.05, countermeasure: none, spacing: 0.02}
+  members: 2
 simulate:
   checkpoint_every: 2000
 measure:

@@ -28,7 +28,7 @@ def test_smoke_study_end_to_end(need_snakemake, isolated_repo, tmp_path):
     cases = list(Study(cfg, REPO).cases)
     with xr.open_dataset(res / "study.nc", engine="h5netcdf") as ds:
         assert list(ds["case"].values) == cases
-        assert ds["Z"].dims == ("case", "time") and ds.sizes["time"] == 16
+        assert ds["Z"].dims == ("case", "member", "time") and ds.sizes["time"] == 16 and ds.sizes["member"] == 1
         for v in ("front", "Z", "T", "ekin", "max_rho_err", "front_error", "run_time", "particles", "steps"):
             assert "units" in ds[v].attrs and "long_name" in ds[v].attrs, v
         for a in ("spacing", "av_alpha"):
@@ -71,18 +71,20 @@ def test_failed_case_is_listed_in_the_summary(need_snakemake, tmp_path):
     assert "**too_soft**: unstable" in md
     with xr.open_dataset(tmp_path / "results" / "study.nc", engine="h5netcdf") as ds:
         assert list(ds["status"].values) == ["completed", "unstable"]
-        assert np.isnan(ds["Z"].sel(case="too_soft").values[-1])  # stopped early: no later frames
+        assert np.isnan(ds["Z"].sel(case="too_soft", member=0).values[-1])  # stopped early: no later frames
 
 
 def test_scour_smoke_study_end_to_end(need_snakemake, isolated_repo, tmp_path):
-    """The scour pipeline (config/smoke_scour.yaml: cases A and B1 at 0.02 m, 0.3 s): per-case
-    netCDF with the scour series and gradients, study.nc over (case, time) with the axes as
-    coordinates, the summary with SD_max, SW_max and (i_y)_max, every figure and snapshot."""
+    """The scour pipeline (config/smoke_scour.yaml: cases A and B1 at 0.02 m, 0.3 s, two members
+    each): per-run netCDF with the scour series and gradients, study.nc over (case, member, time)
+    with the axes as coordinates and the members' statistics, the summary with SD_max, SW_max and
+    (i_y)_max and their intervals, every figure and each case's first member's snapshot."""
     cfg = study_config(isolated_repo / "config" / "smoke_scour.yaml", isolated_repo)
     r = snakemake(tmp_path, cfg, repo=isolated_repo)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     res = tmp_path / "results"
-    with xr.open_dataset(res / "cases" / "B1" / "measure.nc", engine="h5netcdf") as ds:
+    with xr.open_dataset(res / "cases" / "B1_m1" / "measure.nc", engine="h5netcdf") as ds:
+        assert ds.attrs["case"] == "B1" and ds.attrs["member"] == 1 and ds.attrs["member_seed"] == 1
         assert ds.attrs["countermeasure"] == "none" and ds.attrs["head"] == 0.05
         assert ds["z_s"].dims == ("time", "x") and ds["p"].dims == ("time", "probe")
         assert list(ds["probe"].values) == ["CH1", "CH2", "CH3", "CH4"]
@@ -94,7 +96,10 @@ def test_scour_smoke_study_end_to_end(need_snakemake, isolated_repo, tmp_path):
         assert list(ds["case"].values) == ["A", "B1"]
         for v in ("SD", "SW", "i_x", "i_y", "SD_max", "SW_max", "i_y_max", "z_s", "p", "run_time", "particles"):
             assert "units" in ds[v].attrs and "long_name" in ds[v].attrs, v
-        assert ds["SD"].dims == ("case", "time")
+        assert ds["SD"].dims == ("case", "member", "time") and ds.sizes["member"] == 2
+        assert ds["SD_mean"].dims == ("case", "time") and ds["SD_max_ci_lo"].dims == ("case",)
+        assert ds["SD_max_std"].attrs["cell_methods"] == "member: standard_deviation"
+        assert ds["member_startup_offset"].sel(case="B1").values.tolist() == pytest.approx([-0.02, 0.02])
         assert list(ds["head_difference"].values) == [0.0, 0.05]
         assert ds["head_difference"].attrs["units"] == "m"
         assert list(ds["countermeasure"].values) == ["none", "none"]
@@ -104,7 +109,8 @@ def test_scour_smoke_study_end_to_end(need_snakemake, isolated_repo, tmp_path):
     assert set(rows) == {"A", "B1"} and all(r["status"] == "completed" for r in rows.values())
     for r in rows.values():
         assert float(r["SD_max"]) >= 0 and float(r["SW_max"]) >= 0 and np.isfinite(float(r["i_y_max"]))
-    for name in ("scour_series", "scour_sd_sw", "gradients", "sensitivity", "snapshots/A", "snapshots/B1"):
+        assert float(r["i_y_max_ci_lo"]) <= float(r["i_y_max"]) <= float(r["i_y_max_ci_hi"])
+    for name in ("scour_series", "scour_sd_sw", "gradients", "sensitivity", "snapshots/A_m0", "snapshots/B1_m0"):
         assert (res / "figures" / f"{name}.png").stat().st_size > 10_000, name
     md = (res / "report.md").read_text()
-    assert "| B1 |" in md and "figures/snapshots/B1.png" in md
+    assert "| B1 |" in md and "figures/snapshots/B1_m0.png" in md

@@ -227,11 +227,11 @@ def is_statistic(name: str) -> bool:
 
 
 def _add_member_statistics(ds: xr.Dataset) -> None:
-    """v_mean, v_std, v_ci_lo, v_ci_hi (and v_boot_* with 5 or more members) of every float
-    variable v over member, from its completed members."""
+    """v_mean, v_std, v_ci_lo, v_ci_hi (and v_boot_* with 5 or more members) of every numeric
+    variable v over member (but the members' own seed and offset), from its completed members."""
     ok = ds["member_status"] == STATUS_OK
     boot = ds.sizes["member"] >= BOOTSTRAP_MIN
-    for v in [v for v in ds.data_vars if "member" in ds[v].dims and ds[v].dtype.kind == "f" and v not in NOT_STATISTICS]:
+    for v in [v for v in ds.data_vars if "member" in ds[v].dims and ds[v].dtype.kind in "fiu" and v not in NOT_STATISTICS]:
         da = ds[v].where(ok).transpose(..., "member")
         flat = da.values.reshape(-1, da.shape[-1])
         rows = [ensemble_summary(x) for x in flat]
@@ -247,16 +247,17 @@ def _add_member_statistics(ds: xr.Dataset) -> None:
 
 def case_means(ds: xr.Dataset) -> xr.Dataset:
     """The study dataset over (case, time) with each member variable replaced by its members'
-    mean (v_mean) and the statistics kept beside it: what the figures, the summary table and the
-    report show for a case."""
+    mean (v_mean; a member description such as member_status by the first member's) and the
+    statistics kept beside it: what the figures, the summary table and the report show for a
+    case."""
     if "member" not in ds.dims:
         return ds
     out = ds.copy()
     for v in [v for v in ds.data_vars if "member" in ds[v].dims]:
         if f"{v}_mean" in ds:
             out[v] = ds[f"{v}_mean"].assign_attrs({k: x for k, x in ds[v].attrs.items()})
-        else:
-            out = out.drop_vars(v)
+        else:   # member descriptions (status, seed, ...): the first member's
+            out[v] = ds[v].isel(member=0, drop=True)
     return out.drop_dims("member", errors="ignore")
 
 
@@ -277,7 +278,8 @@ def summary_table(ds: xr.Dataset, summaries: Mapping[str, str | os.PathLike] | N
             row[a] = v.item() if hasattr(v, "item") else v
         row["status"] = str(ds["status"].values[k])
         for v in ds.data_vars:
-            if ds[v].dims == ("case",) and v not in ("status", "message"):
+            if ds[v].dims == ("case",) and v not in ("status", "message") and not v.startswith("member_") \
+                    and ds[v].dtype.kind in "fiu":
                 x = ds[v].values[k]
                 row[v] = float(x) if np.isfinite(x) else math.nan
         row["particle_steps_per_s"] = (row["particles"] * row["steps"] / row["run_time"]
