@@ -14,6 +14,9 @@ study:
     B2: {head_difference: 0.075, countermeasure: none}
     C:  {head_difference: 0.05,  countermeasure: widen_raise}
     D:  {head_difference: 0.05,  countermeasure: widen_raise_sheetpile}
+  # the trends the report judges (b - a, each with its interval over the members; with one
+  # member per case no spread is known and every trend reads "not resolved")
+  compare: [[B1, A], [B2, B1], [C, B1], [D, B1], [D, C]]
 simulate:
   checkpoint_every: 20000     # [steps]
 measure:

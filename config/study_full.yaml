@@ -14,6 +14,8 @@ study:
     D:  {head_difference: 0.05,  countermeasure: widen_raise_sheetpile, spacing: 0.005}
     B1_dx0.01:   {head_difference: 0.05, countermeasure: none, spacing: 0.01}
     B1_dx0.0025: {head_difference: 0.05, countermeasure: none, spacing: 0.0025}
+  members: 4                  # realizations per case (start-up +- 0.02 s, lattice jitter 0.1 dx)
+  compare: [[B1, A], [B2, B1], [C, B1], [D, B1], [D, C], [B1_dx0.01, B1], [B1, B1_dx0.0025]]
 simulate:
   checkpoint_every: 20000     # [steps]
 measure:

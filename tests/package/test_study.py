@@ -175,3 +175,32 @@ def test_measure_sections_of_both_quantities_are_valid():
     ok = study(design="cases", cases={"a": {"spacing": 0.04}})
     ok["measure"].update(reference="martin_moyce_1952_front.csv", error_window=[0.4, 1.2], t_bar=0.05)
     assert valid(ok)
+
+
+def test_pairs_compared_with_welch_and_reported_as_trends(tmp_path):
+    """compare [[b, a], [c, a]]: b's members clearly above a's (higher), c's overlapping a's
+    (not resolved); study.nc over pair with the difference, its Welch interval and the verdict;
+    the report opens with the trend table and a sentence per row; an unknown case in compare is
+    refused naming the key."""
+    from scoursph.study.report import trend_lines
+    from scoursph.study.statistics import welch_difference
+    errs = {"a": [1.0, 1.2, 1.1], "b": [2.0, 2.2, 2.1], "c": [1.0, 1.3, 1.15]}
+    paths, runs = {}, {}
+    for c, vals in errs.items():
+        for k, e in enumerate(vals):
+            paths[f"{c}_m{k}"], runs[f"{c}_m{k}"] = _member(tmp_path, c, k, e), (c, k)
+    ds = reduce_cases(paths, {c: {"spacing": 0.01} for c in errs}, study="t", runs=runs, compare=[["b", "a"], ["c", "a"]])
+    assert list(ds["pair"].values) == ["b - a", "c - a"]
+    want = welch_difference(errs["a"], errs["b"])
+    assert float(ds["front_error_diff"][0]) == pytest.approx(want["diff"])
+    assert (float(ds["front_error_diff_lo"][0]), float(ds["front_error_diff_hi"][0])) == pytest.approx((want["lo"], want["hi"]))
+    assert list(ds["front_error_verdict"].values) == ["higher", "not resolved"]
+    assert "run_time_diff" not in ds and "particles_verdict" not in ds           # costs are not compared
+    text = "\n".join(trend_lines(ds))
+    assert text.startswith("## Trends") and "| b - a | front_error | +1.00 |" in text
+    assert "- b - a: the error is higher in b than in a, by +1.00" in text
+    assert "- c - a: the error of c and a are not told apart" in text
+    assert "| b - a |" not in "\n".join(trend_lines(reduce_cases(paths, {c: {"spacing": 0.01} for c in errs},
+                                                                 runs=runs)))
+    with pytest.raises(ConfigError, match=r"^study.compare\[0\]: 'X' is not a case"):
+        Study(study(design="cases", cases={"a": {"spacing": 0.04}}, compare=[["X", "a"]]))

@@ -33,13 +33,13 @@ def test_dry_run_of_the_default_config(need_snakemake):
 
 
 def test_dry_run_of_the_full_study(need_snakemake, tmp_path):
-    """config/study_full.yaml plans the five cases at 0.005 m and B1 at 0.01 and 0.0025 m, with
-    the convergence figure."""
+    """config/study_full.yaml plans the five cases at 0.005 m and B1 at 0.01 and 0.0025 m, four
+    members each, with the convergence figure and one snapshot per case."""
     cfg = study_config(REPO / "config" / "study_full.yaml")
     r = snakemake(tmp_path, cfg, "-n")
     assert r.returncode == 0, r.stdout + r.stderr
     counts = job_counts(r.stdout)
-    assert counts["simulate"] == 7 and counts["plot"] == 1, counts
+    assert counts["simulate"] == 7 * 4 and counts["snapshots"] == 7 and counts["plot"] == 1, counts
     assert "results/figures/convergence.png" in r.stdout
 
 

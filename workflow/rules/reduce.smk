@@ -19,6 +19,7 @@ rule reduce:
         cases={c: STUDY.axis_values(c) for c in CASES},
         order=CASES,
         runs={r: list(ck) for r, ck in STUDY.runs.items()},
+        compare=STUDY.compare,
         study=STUDY.name,
     script:
         "../scripts/reduce.py"

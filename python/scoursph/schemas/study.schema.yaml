@@ -141,6 +141,17 @@ properties:
         description: named cases (design cases), name -> axis values
         propertyNames: {type: string, pattern: "^(?!\\.\\.?$)[A-Za-z0-9_.+-]+$", description: "a case name: letters, digits and _ . + - (its directory results/cases/<name>), not . or .."}
         additionalProperties: {$ref: "#/$defs/axis_values"}
+      compare:
+        type: array
+        default: []
+        description: >
+          pairs [b, a] of case names: the report gives b - a of each scalar measure with its 95 %
+          interval (Welch, over the members) and the verdict higher, lower or not resolved
+        items:
+          type: array
+          minItems: 2
+          maxItems: 2
+          items: {type: string}
       members:
         type: integer
         minimum: 1

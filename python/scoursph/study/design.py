@@ -219,6 +219,12 @@ class Study:
         for a in self.axes:
             if a not in AXES:
                 raise ConfigError(f"study.axes.{a}: unknown axis (known: {', '.join(AXES)})")
+        self.compare = [list(p) for p in s.get("compare", [])]
+        for i, (b, a) in enumerate(self.compare):
+            for name in (b, a):
+                if name not in self.cases:
+                    raise ConfigError(f"study.compare[{i}]: {name!r} is not a case of the study "
+                                      f"(cases: {', '.join(self.cases)})")
         self.members = int(s.get("members", 1))
         self.runs: dict[str, tuple[str, int]] = {}     # run id -> (case, member)
         self.scenes, self.member_info = {}, {}

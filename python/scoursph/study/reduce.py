@@ -29,7 +29,7 @@ from ..measure.dam_break import dambreak_scales, front_error, front_position, lo
 from ..engine.reader import open_finished
 from ..scene.config import config_hash
 from .design import AXES, axis_attrs
-from .statistics import BOOTSTRAP_MIN, CONFIDENCE, ensemble_summary
+from .statistics import BOOTSTRAP_MIN, CONFIDENCE, ensemble_summary, welch_difference
 
 STATUS_OK = "completed"
 
@@ -149,7 +149,7 @@ def _on_time(ds: xr.Dataset, time) -> xr.Dataset:
 
 
 def reduce_cases(paths: Mapping[str, str | os.PathLike], cases: Mapping[str, Mapping], study: str = "",
-                 runs: Mapping[str, Sequence] | None = None) -> xr.Dataset:
+                 runs: Mapping[str, Sequence] | None = None, compare: Sequence[Sequence[str]] = ()) -> xr.Dataset:
     """All runs in one dataset with dims (case, member, time); axes as coordinates over ``case``.
 
     ``paths`` maps a run to its measurement netCDF, ``runs`` a run to its (case, member) (default:
@@ -160,7 +160,8 @@ def reduce_cases(paths: Mapping[str, str | os.PathLike], cases: Mapping[str, Map
     A member's time series are put on its case's first member's times (_on_time).  Each float
     variable v over member gets the members' statistics (statistics.ensemble_summary) over its
     completed members: v_mean, v_std, v_ci_lo, v_ci_hi and, with 5 or more members,
-    v_boot_lo, v_boot_hi."""
+    v_boot_lo, v_boot_hi.  ``compare``: pairs (b, a) of cases whose differences are added
+    (compare_cases)."""
     runs = dict(runs) if runs is not None else {c: (c, 0) for c in cases}
     axes = list(dict.fromkeys(a for v in cases.values() for a in v))
     per_case, refs = [], []
@@ -205,6 +206,7 @@ def reduce_cases(paths: Mapping[str, str | os.PathLike], cases: Mapping[str, Map
             if src and k in src:
                 out[v].attrs[k] = src[k]
     _add_member_statistics(out)
+    compare_cases(out, compare)
     out.attrs.update(study=study, source="scoursph SPH engine", history=_history("reduce"),
                      quantity=ref.attrs.get("quantity", "") if ref is not None else "",
                      cases=" ".join(cases), axes=" ".join(axes), members=int(out.sizes["member"]),
@@ -245,6 +247,41 @@ def _add_member_statistics(ds: xr.Dataset) -> None:
             ds[f"{v}_{stat}"] = xr.Variable(dims, vals, attrs=attrs)
 
 
+NOT_COMPARED = ("run_time", "particles", "steps", "particle_spacing")
+
+
+def compared_measures(ds: xr.Dataset) -> list[str]:
+    """The scalar measures of a study compared between cases: numeric over (case, member), not
+    a run's cost or a member's description."""
+    return [v for v in ds.data_vars if ds[v].dims == ("case", "member") and ds[v].dtype.kind in "fiu"
+            and v not in NOT_COMPARED and not v.startswith("member_")]
+
+
+def compare_cases(ds: xr.Dataset, pairs: Sequence[Sequence[str]]) -> None:
+    """For each pair (b, a), over a dimension ``pair`` labelled "b - a": of every compared
+    measure v, v_diff = mean(b) - mean(a) over their completed members, its Welch interval
+    v_diff_lo, v_diff_hi (statistics.welch_difference) and v_verdict (higher, lower, not
+    resolved)."""
+    if not pairs:
+        return
+    ok = ds["member_status"] == STATUS_OK
+    labels = [f"{b} - {a}" for b, a in pairs]
+    ds.coords["pair"] = xr.Variable(("pair",), labels, attrs=dict(long_name="case pair b - a"))
+    ds.coords["pair_b"] = xr.Variable(("pair",), [b for b, _ in pairs], attrs=dict(long_name="case b of the pair"))
+    ds.coords["pair_a"] = xr.Variable(("pair",), [a for _, a in pairs], attrs=dict(long_name="case a of the pair"))
+    for v in compared_measures(ds):
+        vals = ds[v].where(ok)
+        rows = [welch_difference(vals.sel(case=a).values, vals.sel(case=b).values) for b, a in pairs]
+        name, units = ds[v].attrs.get("long_name", v), ds[v].attrs.get("units", "")
+        ds[f"{v}_diff"] = xr.Variable(("pair",), [r["diff"] for r in rows], attrs=dict(
+            units=units, long_name=f"{name}, difference of the ensemble means b - a"))
+        for key, bound in (("lo", "lower"), ("hi", "upper")):
+            ds[f"{v}_diff_{key}"] = xr.Variable(("pair",), [r[key] for r in rows], attrs=dict(
+                units=units, long_name=f"{name}, {bound} bound of the 95 % interval of b - a (Welch)"))
+        ds[f"{v}_verdict"] = xr.Variable(("pair",), [r["verdict"] for r in rows], attrs=dict(
+            units="1", long_name=f"{name}: b higher, lower or not resolved against a at 95 %"))
+
+
 def case_means(ds: xr.Dataset) -> xr.Dataset:
     """The study dataset over (case, time) with each member variable replaced by its members'
     mean (v_mean; a member description such as member_status by the first member's) and the
@@ -258,7 +295,7 @@ def case_means(ds: xr.Dataset) -> xr.Dataset:
             out[v] = ds[f"{v}_mean"].assign_attrs({k: x for k, x in ds[v].attrs.items()})
         else:   # member descriptions (status, seed, ...): the first member's
             out[v] = ds[v].isel(member=0, drop=True)
-    return out.drop_dims("member", errors="ignore")
+    return out.drop_dims(["member", "pair"], errors="ignore")
 
 
 def summary_table(ds: xr.Dataset, summaries: Mapping[str, str | os.PathLike] | None = None) -> list[dict]:

@@ -1,4 +1,5 @@
-"""The study report: results/report.md with the summary table, failed cases and every figure.
+"""The study report: results/report.md with the trend table (case pairs compared over their
+members, when the study names pairs), the summary table, failed cases and every figure.
 
 The summary table speaks the user's units: lengths in cm (the particle spacing in mm),
 dimensionless numbers such as hydraulic gradients to 3 significant figures; results/summary.csv
@@ -69,6 +70,42 @@ def _resolution(rows: list[dict]) -> str:
     return f"Particle spacing {dxs} mm; {count} particles per case (per case in the table)."
 
 
+def _signed(x: float, factor: float) -> str:
+    return "–" if x != x else f"{x * factor:+#.3g}"
+
+
+def trend_lines(ds: xr.Dataset) -> list[str]:
+    """The trend table of a study with case pairs (reduce.compare_cases): per pair and compared
+    measure, b - a in the measure's shown unit with its 95 % interval and the verdict, then a
+    sentence per row; no lines when the study compares no pairs."""
+    if "pair" not in ds.dims:
+        return []
+    measures = [v[:-len("_verdict")] for v in ds.data_vars if v.endswith("_verdict")]
+    members = int(ds.sizes.get("member", 1))
+    lines = ["## Trends", "",
+             f"Differences b - a of the ensemble means over {members} member(s) per case, with their 95 % "
+             "intervals (Welch); a verdict is `not resolved` when the interval contains 0 (or a case has "
+             "fewer than 2 completed members).", "",
+             "| pair | measure | b - a | 95 % interval | verdict |", "|---|---|---|---|---|"]
+    words = []
+    for k, label in enumerate(ds["pair"].values):
+        b, a = str(ds["pair_b"].values[k]), str(ds["pair_a"].values[k])
+        for v in measures:
+            unit, f = _shown(v, ds[v].attrs.get("units", ""))
+            u = "" if unit in ("", "1") else f" {unit}"
+            d, lo, hi = (float(ds[f"{v}_diff{x}"].values[k]) for x in ("", "_lo", "_hi"))
+            verdict = str(ds[f"{v}_verdict"].values[k])
+            lines.append(f"| {label} | {v} | {_signed(d, f)}{u} | {_signed(lo, f)} to {_signed(hi, f)}{u} | {verdict} |")
+            name = ds[v].attrs.get("long_name", v)
+            if verdict == "not resolved":
+                words.append(f"- {label}: the {name} of {b} and {a} are not told apart "
+                             f"(difference {_signed(d, f)}{u}, interval {_signed(lo, f)} to {_signed(hi, f)}{u}).")
+            else:
+                words.append(f"- {label}: the {name} is {verdict} in {b} than in {a}, by {_signed(d, f)}{u} "
+                             f"(interval {_signed(lo, f)} to {_signed(hi, f)}{u}).")
+    return lines + [""] + words + [""]
+
+
 def write_markdown_report(summary_csv: str | os.PathLike, study_nc: str | os.PathLike,
                           figures: Sequence[str | os.PathLike], out_md: str | os.PathLike,
                           study: Mapping) -> Path:
@@ -78,13 +115,14 @@ def write_markdown_report(summary_csv: str | os.PathLike, study_nc: str | os.Pat
     with xr.open_dataset(study_nc, engine="h5netcdf") as ds:
         units = {v: ds[v].attrs.get("units", "") for v in ds.variables}
         names = {v: ds[v].attrs.get("long_name", v) for v in ds.variables}
+        trends = trend_lines(ds.load())
     keys = [k for k in (rows[0].keys() if rows else []) if k != "message"]
     failed = [r for r in rows if r["status"] != "completed"]
     lines = [f"# Study {study['name']}", "",
              f"Base scene `{study['scene']}`, design `{study['design']}`, {len(rows)} cases "
              f"({len(rows) - len(failed)} completed, {len(failed)} failed or missing). "
              f"Generated {_dt.datetime.now(_dt.timezone.utc).isoformat(timespec='seconds')} "
-             f"from `{summary_csv}` and `{study_nc}`. " + _resolution(rows), "", "## Summary", "",
+             f"from `{summary_csv}` and `{study_nc}`. " + _resolution(rows), "", *trends, "## Summary", "",
              _table(rows, keys, units), "Columns: " + "; ".join(
                  f"`{k}` {names.get(k, k)}" for k in keys if k in names) + ".", ""]
     lines += ["## Failed or missing cases", ""]
