@@ -204,3 +204,36 @@ def test_pairs_compared_with_welch_and_reported_as_trends(tmp_path):
                                                                  runs=runs)))
     with pytest.raises(ConfigError, match=r"^study.compare\[0\]: 'X' is not a case"):
         Study(study(design="cases", cases={"a": {"spacing": 0.04}}, compare=[["X", "a"]]))
+
+
+def _scour_member(tmp_path, case, k, depth):
+    t = np.linspace(-0.2, 0.5, 15)
+    grow = np.clip(t, 0, None) * depth
+    m, one = {"units": "m", "long_name": "scour depth"}, {"units": "1", "long_name": "gradient"}
+    ds = xr.Dataset({"SD": (("time",), grow, m), "SW": (("time",), 2 * grow, dict(m, long_name="scour width")),
+                     "i_x": (("time",), 0.2 + 0.01 * k + 0 * t, one), "i_y": (("time",), 0.1 + 0.01 * k + 0 * t, one),
+                     "SD_max": ((), grow.max(), m), "SW_max": ((), 2 * grow.max(), m),
+                     "i_x_max": ((), 0.2 + 0.01 * k, one), "i_y_max": ((), 0.1 + 0.01 * k, one),
+                     "run_time": ((), 2.0, {"units": "s", "long_name": "run time"}),
+                     "particles": ((), 100, {"units": "1", "long_name": "particles"}),
+                     "steps": ((), 10, {"units": "1", "long_name": "steps"})},
+                    coords={"time": ("time", t, {"units": "s", "long_name": "time since overtopping"})},
+                    attrs=dict(case=case, member=k, status="completed", message="", quantity="scour", study="t"))
+    return write_netcdf(ds, tmp_path / f"{case}_m{k}.nc")
+
+
+def test_scour_figures_draw_means_with_bands_and_error_bars(tmp_path):
+    """The scour figures of a study with three members per case: every figure drawn (the bands
+    and error bars from the members' intervals), and with one member (no intervals) too."""
+    from scoursph.study.plots import study_figures
+    for members in (3, 1):
+        paths, runs = {}, {}
+        for c, depth in (("A", 0.01), ("B1", 0.02)):
+            for k in range(members):
+                r = f"{c}_m{k}"
+                paths[r], runs[r] = _scour_member(tmp_path, c, k, depth * (1 + 0.1 * k)), (c, k)
+        nc = write_netcdf(reduce_cases(paths, {"A": {"head_difference": 0.0}, "B1": {"head_difference": 0.05}},
+                                       study="t", runs=runs), tmp_path / f"study{members}.nc")
+        names = ("scour_series", "scour_sd_sw", "gradients", "scour_extremes")
+        out = study_figures(nc, None, {n: tmp_path / f"{n}_{members}.png" for n in names})
+        assert len(out) == 4 and all(p.stat().st_size > 10_000 for p in out), out

@@ -110,7 +110,8 @@ def test_scour_smoke_study_end_to_end(need_snakemake, isolated_repo, tmp_path):
     for r in rows.values():
         assert float(r["SD_max"]) >= 0 and float(r["SW_max"]) >= 0 and np.isfinite(float(r["i_y_max"]))
         assert float(r["i_y_max_ci_lo"]) <= float(r["i_y_max"]) <= float(r["i_y_max_ci_hi"])
-    for name in ("scour_series", "scour_sd_sw", "gradients", "sensitivity", "snapshots/A_m0", "snapshots/B1_m0"):
+    for name in ("scour_series", "scour_sd_sw", "gradients", "scour_extremes", "sensitivity", "snapshots/A_m0",
+                 "snapshots/B1_m0"):
         assert (res / "figures" / f"{name}.png").stat().st_size > 10_000, name
     md = (res / "report.md").read_text()
     assert "| B1 |" in md and "figures/snapshots/B1_m0.png" in md

@@ -278,7 +278,7 @@ class Study:
         """Figures the plot rule draws (plots.study_figures): every case's time series, the
         sensitivity of the scalar measure to each swept axis, and its convergence with spacing."""
         q = self.config["measure"]["quantity"]
-        names = {"dam_break_front": ["front"], "scour": ["scour_series", "scour_sd_sw", "gradients"]}[q][:]
+        names = {"dam_break_front": ["front"], "scour": ["scour_series", "scour_sd_sw", "gradients", "scour_extremes"]}[q][:]
         if self.swept_axes():
             names.append("sensitivity")
         if "spacing" in self.swept_axes():

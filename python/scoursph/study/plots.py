@@ -179,14 +179,31 @@ def _over(ds, k, var):
     return t[ok], v[ok]
 
 
+def _band(ax, ds, k, var, line, scale=1.0, smooth=None, t_from=0.0):
+    """The 95 % interval of the ensemble mean of var (var_ci_lo, var_ci_hi) of case k as a band
+    in the colour of its mean's line, from t_from (the start of the overtopping), its bounds
+    through ``smooth`` if given; nothing where a case has one member."""
+    if f"{var}_ci_lo" not in ds:
+        return
+    t = ds["time"].values
+    lo, hi = ds[f"{var}_ci_lo"].isel(case=k).values, ds[f"{var}_ci_hi"].isel(case=k).values
+    if smooth is not None:
+        lo, hi = smooth(t, lo), smooth(t, hi)
+    ok = np.isfinite(lo) & np.isfinite(hi) & (t >= t_from)
+    if ok.any():
+        ax.fill_between(t[ok], scale * lo[ok], scale * hi[ok], color=line.get_color(), alpha=0.2, lw=0)
+
+
 def _scour_series(plt, ds, out):
-    """SD(t) and SW(t) of every case over the overtopping."""
+    """SD(t) and SW(t) of every case over the overtopping: the ensemble mean as a line, its 95 %
+    interval as a band."""
     fig, grid = _fig(plt, 2)
     for j, var in enumerate(("SD", "SW")):
         ax = grid[0, j]
         for k in range(ds.sizes["case"]):
             t, v = _over(ds, k, var)
-            ax.plot(t, 100 * v, "-", lw=1.3, label=_case_label(ds, k))
+            (line,) = ax.plot(t, 100 * v, "-", lw=1.3, label=_case_label(ds, k))
+            _band(ax, ds, k, var, line, 100.0)
         ax.set_xlabel(label_from_attrs(ds["time"]))
         ax.set_ylabel(f"{ds[var].attrs.get('long_name', var)} [cm]", fontsize=8)
         ax.grid(True, alpha=0.3)
@@ -214,7 +231,7 @@ def _scour_sd_sw(plt, ds, out):
 
 def _gradients(plt, ds, out):
     """i_x against i_y (running means over scour.GRADIENT_WINDOW), one curve per case, and
-    i_y over time."""
+    i_y over time (the ensemble mean, with its 95 % interval's bounds, running-meaned, as a band)."""
     from ..measure.scour import GRADIENT_WINDOW, running_mean
     fig, grid = _fig(plt, 2)
     for k in range(ds.sizes["case"]):
@@ -223,7 +240,9 @@ def _gradients(plt, ds, out):
         iy = running_mean(t, ds["i_y"].isel(case=k).values, GRADIENT_WINDOW)
         ok = np.isfinite(ix) & np.isfinite(iy)
         grid[0, 0].plot(ix[ok], iy[ok], "-", lw=1, label=_case_label(ds, k))
-        grid[0, 1].plot(t[ok], iy[ok], "-", lw=1, label=_case_label(ds, k))
+        (line,) = grid[0, 1].plot(t[ok], iy[ok], "-", lw=1, label=_case_label(ds, k))
+        _band(grid[0, 1], ds, k, "i_y", line, smooth=lambda t_, v: running_mean(t_, v, GRADIENT_WINDOW),
+              t_from=-np.inf)
     grid[0, 0].set_xlabel(label_from_attrs(ds["i_x"]))
     grid[0, 0].set_ylabel(label_from_attrs(ds["i_y"]))
     grid[0, 1].set_xlabel(label_from_attrs(ds["time"]))
@@ -233,6 +252,38 @@ def _gradients(plt, ds, out):
         ax.grid(True, alpha=0.3)
         ax.legend(fontsize=7)
     fig.suptitle(f"study {ds.attrs.get('study', '')}: hydraulic gradients (running mean over {GRADIENT_WINDOW} s)")
+    return fig
+
+
+EXTREMES = ("SD_max", "SW_max", "i_x_max", "i_y_max")
+
+
+def _scour_extremes(plt, ds, out):
+    """SD_max, SW_max, (i_x)_max and (i_y)_max by case: the ensemble mean as a point, its 95 %
+    interval as an error bar (none with one member), the members as small marks."""
+    present = [v for v in EXTREMES if v in ds]
+    fig, grid = _fig(plt, len(present))
+    x = np.arange(ds.sizes["case"])
+    for j, var in enumerate(present):
+        ax = grid[0, j]
+        scale, unit = (100.0, "cm") if ds[var].attrs.get("units") == "m" else (1.0, "")
+        m = scale * ds[var].values
+        if f"{var}_ci_lo" in ds:
+            lo, hi = scale * ds[f"{var}_ci_lo"].values, scale * ds[f"{var}_ci_hi"].values
+            err = np.where(np.isfinite(lo) & np.isfinite(hi), np.vstack([m - lo, hi - m]), 0.0)
+            ax.errorbar(x, m, yerr=err, fmt="o", capsize=4, lw=1.2)
+        else:
+            ax.plot(x, m, "o")
+        if out.get("members") is not None and var in out["members"]:
+            mem = scale * out["members"][var]
+            for k in range(mem.shape[0]):
+                ax.plot(np.full(mem.shape[1], x[k]) + 0.12, mem[k], "_", color="0.4", ms=7)
+        ax.set_xticks(x, [_case_label(ds, k) for k in range(ds.sizes["case"])], fontsize=7)
+        ax.set_ylabel(f"{ds[var].attrs.get('long_name', var)}" + (f" [{unit}]" if unit else ""), fontsize=8)
+        ax.grid(True, alpha=0.3)
+    n = int(out.get("n_members", 1))
+    fig.suptitle(f"study {ds.attrs.get('study', '')}: extremes by case, mean of {n} member(s)"
+                 + (" with 95 % intervals" if n > 1 else ""))
     return fig
 
 
@@ -316,11 +367,15 @@ def study_figures(study_nc: str | os.PathLike, ref_csv: str | os.PathLike | None
 
     from .reduce import case_means
     with xr.open_dataset(study_nc, engine="h5netcdf") as f:
-        ds = case_means(f.load())      # a case's members shown by their mean
+        full = f.load()
+    ds = case_means(full)      # a case's members shown by their mean
+    members = dict(n_members=full.sizes.get("member", 1),
+                   members={v: full[v].values for v in EXTREMES if v in full and "member" in full[v].dims})
     draw = {"front": lambda o: _front(plt, ds, ref_csv, o), "sensitivity": lambda o: _sensitivity(plt, ds, o),
             "convergence": lambda o: _convergence(plt, ds, o),
             "scour_series": lambda o: _scour_series(plt, ds, o), "scour_sd_sw": lambda o: _scour_sd_sw(plt, ds, o),
-            "gradients": lambda o: _gradients(plt, ds, o)}
+            "gradients": lambda o: _gradients(plt, ds, o),
+            "scour_extremes": lambda o: _scour_extremes(plt, ds, members)}
     written = []
     for name, path in outputs.items():
         fig = draw[name](path)
