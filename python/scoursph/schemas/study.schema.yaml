@@ -71,7 +71,15 @@ $defs:
         default: 3
         description: >
           a soil particle counts as bed (soil surface) when at least this many other soil
-          particles lie within 1.5 dx of it [1]
+          particles lie within 1.5 dx of it [1] (surface particle_top)
+      surface:
+        enum: [volume_fraction, particle_top]
+        default: volume_fraction
+        description: >
+          the soil surface SD and SW are read from: volume_fraction, the 0.5 level of the kernel
+          soil volume fraction (continuous, below one particle), or particle_top, the top of the
+          highest bed particle per column (steps of dx); the other surface's SD, SW, SD_max,
+          SW_max are given too (SD_<other>, ...)
 properties:
   study:
     type: object

@@ -69,14 +69,14 @@ def dam_break_front(h5: str | os.PathLike, reference: str | os.PathLike, error_w
     return ds
 
 
-def scour(h5: str | os.PathLike, bed_neighbours: int = 3) -> xr.Dataset:
+def scour(h5: str | os.PathLike, bed_neighbours: int = 3, surface: str = "volume_fraction") -> xr.Dataset:
     """A breakwater scour case (scour.scour_dataset): SD, SW, z_s(x), probe pressures, i_x,
     i_y over time, and SD_max, SW_max, i_x_max, i_y_max.  The case's status and attributes
     (head, countermeasure) are the measurement's own (measure_case sets the status)."""
     from ..measure.scour import scour_dataset
-    ds = scour_dataset(h5, bed_neighbours=bed_neighbours)
+    ds = scour_dataset(h5, bed_neighbours=bed_neighbours, surface=surface)
     keep = {k: ds.attrs[k] for k in ("head", "countermeasure", "spacing", "shoulder_level", "x_caisson", "x_edge",
-                                    "overflow_start", "overflow_flux", "breakwater")}
+                                    "overflow_start", "overflow_flux", "breakwater", "surface")}
     ds.attrs = keep
     return ds
 
@@ -84,7 +84,7 @@ def scour(h5: str | os.PathLike, bed_neighbours: int = 3) -> xr.Dataset:
 QUANTITIES = {  # quantity -> (function, the measure keys it takes)
     "dam_break_front": (lambda h5, reference, **kw: dam_break_front(h5, reference, **kw),
                         ("reference", "error_window", "t_bar")),
-    "scour": (scour, ("bed_neighbours",)),
+    "scour": (scour, ("bed_neighbours", "surface")),
 }
 
 
