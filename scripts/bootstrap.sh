@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
 # bootstrap.sh -- idempotent set-up of scoursph on a Debian/Ubuntu machine.
 #
-#   1. system packages (as root, only when something is missing): libhdf5-dev, pkg-config,
-#      build-essential, python3-venv, python3-dev, installed non-interactively with apt-get;
+#   1. system packages (as root, only when something is missing), installed non-interactively
+#      with apt-get: the build's libhdf5-dev, pkg-config, build-essential, python3-venv,
+#      python3-dev, and slurm-wlm and munge, whose daemons the SLURM test starts as a
+#      single-node cluster (tests/workflow/test_slurm.py; without root they are not installed
+#      and that test is skipped, except under CI=true, where it fails);
 #   2. the virtual environment .venv (python3 -m venv), recreated when it is broken;
 #   3. `pip install -e '.[test,workflow]'`, which compiles the C core into the cffi extension and
 #      installs the test tools and Snakemake (with its SLURM executor plugin) for the workflow.
@@ -20,6 +23,8 @@ VENV=${VENV:-.venv}
 PYTHON=${PYTHON:-python3}
 STAMP="$VENV/.scoursph-bootstrap"
 BUILD_INPUTS=(core/*.c core/*.h pyproject.toml setup.py python/scoursph/_build.py)
+BUILD_PACKAGES=(libhdf5-dev pkg-config build-essential python3-venv python3-dev)
+SLURM_PACKAGES=(slurm-wlm munge)
 
 say() { echo "bootstrap: $*"; }
 
@@ -39,21 +44,36 @@ missing_system() {
         >/dev/null 2>&1 || echo python-headers
 }
 
+# The daemons and commands of the SLURM test's cluster: "slurm" when one is missing.
+missing_slurm() {
+    local c
+    for c in munged slurmctld slurmd sbatch squeue scontrol; do
+        command -v "$c" >/dev/null 2>&1 || [ -x "/usr/sbin/$c" ] || { echo slurm; return 0; }
+    done
+}
+
+# $1: the build's missing pieces (missing_system), $2: "slurm" or empty.  As root, one apt-get
+# installs the packages of both; otherwise a missing build piece stops here and missing SLURM
+# packages only leave the SLURM test skipped.
 install_system() {
-    local missing
-    missing=$(missing_system | tr '\n' ' ')
-    [ -n "$missing" ] || return 0
+    local build=$1 slurm=$2 pkgs=()
+    [ -z "$build" ] || pkgs+=("${BUILD_PACKAGES[@]}")
+    [ -z "$slurm" ] || pkgs+=("${SLURM_PACKAGES[@]}")
+    [ ${#pkgs[@]} -gt 0 ] || return 0
     if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null 2>&1; then
-        say "missing: $missing-> installing system packages with apt-get"
+        say "missing: $build$slurm -> installing ${pkgs[*]} with apt-get"
         export DEBIAN_FRONTEND=noninteractive
         apt-get update -q
-        apt-get install -y -q --no-install-recommends \
-            libhdf5-dev pkg-config build-essential python3-venv python3-dev </dev/null
-    else
-        say "missing: $missing" >&2
-        say "install them first, e.g. as root: apt-get install libhdf5-dev pkg-config build-essential python3-venv python3-dev" >&2
+        apt-get install -y -q --no-install-recommends "${pkgs[@]}" </dev/null
+        return 0
+    fi
+    if [ -n "$build" ]; then
+        say "missing: $build" >&2
+        say "install them first, e.g. as root: apt-get install ${BUILD_PACKAGES[*]}" >&2
         exit 1
     fi
+    say "missing: ${SLURM_PACKAGES[*]} (not installed without root): the SLURM test" \
+        "(pytest -m slurm) is skipped; as root: apt-get install ${SLURM_PACKAGES[*]}" >&2
 }
 
 make_venv() {
@@ -66,11 +86,13 @@ make_venv() {
     "$PYTHON" -m venv "$VENV"
 }
 
+SLURM_MISSING=$(missing_slurm)
 if up_to_date; then
+    install_system "" "$SLURM_MISSING"
     say "up to date ($STAMP)"
     exit 0
 fi
-install_system
+install_system "$(missing_system | tr '\n' ' ')" "$SLURM_MISSING"
 make_venv
 say "pip install -e '.[test,workflow]' (compiles the C core)"
 "$VENV/bin/python" -m pip install --disable-pip-version-check -q -e '.[test,workflow]'
