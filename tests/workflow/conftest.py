@@ -1,12 +1,16 @@
 """Helpers of the workflow tests: run Snakemake on the project's Snakefile in a temporary
 working directory, with a study config whose paths are made absolute, either on this checkout
 or on a copy of its tracked files placed where nothing but the copy lies around it (the
-``isolated_repo`` fixture: a study that read anything outside the repository fails there)."""
+``isolated_repo`` fixture: a study that read anything outside the repository fails there).
+``smoke_run`` is the smoke study run once there with ``--cores 2``, shared by the tests that
+check its outputs (test_smoke.py) and compare another run with it (test_slurm.py)."""
 import os
 import shutil
 import subprocess
 import sys
 from pathlib import Path
+from types import SimpleNamespace
+from typing import Mapping
 
 import pytest
 import yaml
@@ -57,20 +61,35 @@ def isolated_repo(tmp_path_factory) -> Path:
     return root
 
 
-def snakemake(workdir: Path, cfg: dict | None, *args, timeout=600, repo: Path = REPO) -> subprocess.CompletedProcess:
-    """Snakemake on ``repo``'s Snakefile in ``workdir``; a repo other than this checkout has its
+def snakemake(workdir: Path, cfg: dict | None, *args, timeout=600, repo: Path = REPO, cores: int | None = 2,
+              env: Mapping[str, str] | None = None) -> subprocess.CompletedProcess:
+    """Snakemake on ``repo``'s Snakefile in ``workdir`` with ``--cores cores`` (none when None),
+    in the environment ``env`` (default this process's); a repo other than this checkout has its
     own package put first on PYTHONPATH."""
-    cmd = [str(SNAKEMAKE), "-s", str(repo / "Snakefile"), "-d", str(workdir), "--cores", "2", *args]
+    cmd = [str(SNAKEMAKE), "-s", str(repo / "Snakefile"), "-d", str(workdir), *args]
+    if cores is not None:
+        cmd += ["--cores", str(cores)]
     if cfg is not None:  # last: --configfile takes every word after it
         p = workdir / "study.yaml"
         workdir.mkdir(parents=True, exist_ok=True)
         p.write_text(yaml.safe_dump(cfg, sort_keys=False))
         cmd += ["--configfile", str(p)]
-    env = dict(os.environ, OMP_NUM_THREADS="1", OMP_WAIT_POLICY=os.environ.get("OMP_WAIT_POLICY", "PASSIVE"))
+    env = dict(os.environ if env is None else env, OMP_NUM_THREADS="1",
+               OMP_WAIT_POLICY=os.environ.get("OMP_WAIT_POLICY", "PASSIVE"))
     if repo != REPO:
         env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(repo / "python"), env.get("PYTHONPATH")]))
     return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=workdir, env=env,
                           stdin=subprocess.DEVNULL)
+
+
+@pytest.fixture(scope="session")
+def smoke_run(need_snakemake, isolated_repo, tmp_path_factory) -> SimpleNamespace:
+    """The smoke study (config/smoke.yaml) run once in ``isolated_repo`` with ``--cores 2``:
+    ``workdir`` (holding its results/), ``cfg`` (the study config) and ``result`` (Snakemake's
+    CompletedProcess, for the tests to check)."""
+    cfg = study_config(isolated_repo / "config" / "smoke.yaml", isolated_repo)
+    workdir = tmp_path_factory.mktemp("smoke")
+    return SimpleNamespace(workdir=workdir, cfg=cfg, result=snakemake(workdir, cfg, repo=isolated_repo))
 
 
 @pytest.fixture(scope="session")

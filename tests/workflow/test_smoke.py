@@ -20,11 +20,10 @@ def read_csv(p):
         return list(csv.DictReader(f))
 
 
-def test_smoke_study_end_to_end(need_snakemake, isolated_repo, tmp_path):
-    cfg = study_config(isolated_repo / "config" / "smoke.yaml", isolated_repo)
-    r = snakemake(tmp_path, cfg, repo=isolated_repo)
+def test_smoke_study_end_to_end(smoke_run, isolated_repo):
+    cfg, r = smoke_run.cfg, smoke_run.result
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
-    res = tmp_path / "results"
+    res = smoke_run.workdir / "results"
     cases = list(Study(cfg, REPO).cases)
     with xr.open_dataset(res / "study.nc", engine="h5netcdf") as ds:
         assert list(ds["case"].values) == cases
@@ -49,7 +48,7 @@ def test_smoke_study_end_to_end(need_snakemake, isolated_repo, tmp_path):
         assert not (res / "cases" / c / f"{c}.ckpt").exists()
     assert (res / "logs" / "simulate" / f"{cases[0]}.log").read_text().count("wall time:") == 1
     assert (res / "benchmarks" / "simulate" / f"{cases[0]}.tsv").exists()
-    r = snakemake(tmp_path, cfg, "--report", "results/report.html", repo=isolated_repo)
+    r = snakemake(smoke_run.workdir, cfg, "--report", "results/report.html", repo=isolated_repo)
     assert r.returncode == 0, r.stdout[-3000:] + r.stderr[-3000:]
     assert (res / "report.html").stat().st_size > 100_000
 
