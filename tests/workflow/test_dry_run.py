@@ -17,6 +17,7 @@ def job_counts(out: str) -> dict:
 
 
 DEFAULT = REPO / "config" / "config.yaml"
+LOCAL_RULES = {"all", "scene", "report"}  # localrules of workflow/rules/common.smk: no sbatch job
 
 
 def test_dry_run_of_the_default_config(need_snakemake):
@@ -73,3 +74,21 @@ def test_slurm_profile_dry_run_and_requested_resources(need_snakemake, tmp_path)
     call = get_submit_command(job, dict(run_uuid="u", slurm_logfile="l", comment_str="rule_simulate", account="",
                                         partition="", workdir=str(REPO)))
     assert "--cpus-per-task=2" in call and "-t 120" in call and "--mem 4000" in call, call
+
+
+def test_slurm_profile_with_account_and_partition_keeps_each_rules_resources(need_snakemake, tmp_path):
+    """The README's command gives the account and partition with --default-resources, which
+    replaces the profile's default-resources: every rule that runs as a job still asks for the
+    runtime and memory it asks for without them."""
+    profile = ("--profile", str(REPO / "workflow/profiles/slurm"))
+    plain = snakemake(tmp_path / "plain", study_config(DEFAULT), "-n", *profile)
+    site = snakemake(tmp_path / "site", study_config(DEFAULT), "-n", *profile,
+                     "--default-resources", "slurm_account=ACCOUNT", "slurm_partition=PARTITION")
+    assert plain.returncode == 0 and site.returncode == 0, plain.stderr + site.stderr
+    plain, site = _jobs(plain.stdout), _jobs(site.stdout)
+    assert set(site) == set(plain) >= {"simulate", "measure", "snapshots", "reduce", "plot"}, site
+    for rule, res in site.items():
+        if rule in LOCAL_RULES:
+            continue
+        assert res["slurm_account"] == "ACCOUNT" and res["slurm_partition"] == "PARTITION", (rule, res)
+        assert res.get("runtime") == plain[rule]["runtime"] and res["mem_mb"] == plain[rule]["mem_mb"], (rule, res)

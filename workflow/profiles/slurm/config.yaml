@@ -4,8 +4,9 @@
 #   snakemake --profile workflow/profiles/slurm --configfile config/smoke.yaml
 # Each rule instance is one sbatch job; --cpus-per-task is the rule's `threads` (OpenMP), -t
 # is `runtime` [min] and --mem is `mem_mb` [MB] below.  Site settings (account, partition)
-# go in default-resources or on the command line: --default-resources slurm_account=NAME
-# slurm_partition=NAME.
+# go on the command line: --default-resources slurm_account=NAME slurm_partition=NAME.  That
+# replaces default-resources below, so every rule that runs as a job (all but the localrules
+# scene and report) has its runtime and mem_mb in set-resources.
 executor: slurm
 jobs: 50                      # sbatch jobs in flight at once
 cores: 16                     # caps a job's threads (without it Snakemake plans 1 thread per job)
@@ -14,7 +15,7 @@ rerun-incomplete: true        # a killed simulate job resumes from its checkpoin
 keep-going: true              # one failing case does not stop the others
 retries: 1
 printshellcmds: true
-default-resources:
+default-resources:            # a rule without set-resources below
   runtime: 10                 # [min]
   mem_mb: 1000                # [MB]
 set-threads:
@@ -32,6 +33,12 @@ set-resources:
   reduce:
     runtime: 10
     mem_mb: 4000
+  plot:
+    runtime: 10
+    mem_mb: 1000
+  snapshots:                  # scour studies: a case's fields at the snapshot times
+    runtime: 10
+    mem_mb: 2000
   bench_speed:
     runtime: 30
     mem_mb: 2000
