@@ -66,8 +66,8 @@ def test_memory_within_caps_memory_only():
 
 @pytest.mark.slurm
 @pytest.mark.slow
-def test_smoke_study_through_the_slurm_profile(slurm_cluster, smoke_run, isolated_repo, tmp_path):
-    local = smoke_run
+def test_smoke_study_through_the_slurm_profile(slurm_cluster, isolated_repo, tmp_path, request):
+    local = request.getfixturevalue("smoke_run")  # after the cluster: a skip costs no local run
     assert local.result.returncode == 0, local.result.stdout[-3000:] + local.result.stderr[-3000:]
     profile_dir = isolated_repo / "workflow" / "profiles" / "slurm"
     profile = yaml.safe_load((profile_dir / "config.yaml").read_text())
