@@ -6,7 +6,8 @@ results/study.nc equals the local run's (conftest.smoke_run) apart from the wall
     pytest -m slurm tests/workflow/test_slurm.py
 
 The cluster has no accounting database, so the executor queries job states with ``squeue``
-(``--slurm-status-command squeue``; its default, ``sacct``, gets no answer there).  Without the
+(``--slurm-status-command squeue``; with its default, ``sacct``, which fails there, the run
+never sees a job end).  Without the
 daemons (scripts/bootstrap.sh installs slurm-wlm and munge as root) or without root the test is
 skipped, except under CI=true (.ci/run), where it fails.
 """
