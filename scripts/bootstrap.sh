@@ -47,7 +47,7 @@ missing_system() {
 # The daemons and commands of the SLURM test's cluster: "slurm" when one is missing.
 missing_slurm() {
     local c
-    for c in munged slurmctld slurmd sbatch squeue scontrol; do
+    for c in munged mungekey slurmctld slurmd sbatch srun squeue scontrol scancel; do
         command -v "$c" >/dev/null 2>&1 || [ -x "/usr/sbin/$c" ] || { echo slurm; return 0; }
     done
 }
@@ -69,10 +69,11 @@ install_system() {
     fi
     if [ -n "$build" ]; then
         say "missing: $build" >&2
-        say "install them first, e.g. as root: apt-get install ${BUILD_PACKAGES[*]}" >&2
+        say "install them first, e.g. as root: apt-get install ${BUILD_PACKAGES[*]}" \
+            "${slurm:+(and ${SLURM_PACKAGES[*]} for the SLURM test)}" >&2
         exit 1
     fi
-    say "missing: ${SLURM_PACKAGES[*]} (not installed without root): the SLURM test" \
+    say "missing: ${SLURM_PACKAGES[*]} (installed only as root with apt-get): the SLURM test" \
         "(pytest -m slurm) is skipped; as root: apt-get install ${SLURM_PACKAGES[*]}" >&2
 }
 
