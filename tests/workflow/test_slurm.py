@@ -23,7 +23,7 @@ from scoursph.study.design import Study
 from .conftest import REPO, snakemake
 from .slurm_cluster import ClusterUnavailable, SlurmCluster
 
-WALL_TIME = ["run_time"]  # study.nc's wall-clock variables (scoursph.study.reduce.measure_case)
+WALL_TIME = "run_time"   # study.nc's wall-clock variable (scoursph.study.reduce.measure_case) and its statistics
 PER_CASE, ONCE = ("simulate", "measure"), ("reduce", "plot")  # the jobs; `scene` and `report` are local
 
 
@@ -108,7 +108,7 @@ def test_smoke_study_through_the_slurm_profile(slurm_cluster, isolated_repo, tmp
     with xr.open_dataset(local.workdir / "results" / "study.nc", engine="h5netcdf") as a, \
             xr.open_dataset(work / "results" / "study.nc", engine="h5netcdf") as b:
         assert (b["run_time"].values > 0).all()
-        a, b = (d.drop_vars(WALL_TIME).load() for d in (a, b))
+        a, b = (d.drop_vars([v for v in d.variables if v.startswith(WALL_TIME)]).load() for d in (a, b))
     for d in (a, b):
         d.attrs.pop("history")
     xr.testing.assert_identical(a, b)
