@@ -103,8 +103,8 @@ def test_reduce_keeps_failed_and_missing_cases(tmp_path):
     assert not any(k.endswith(("_std", "_ci_lo", "_mean")) for k in rows[0])    # one member: no statistics
 
 
-def _member(tmp_path, name, k, error, t0=0.0, status="completed"):
-    p = _case(tmp_path, f"{name}_m{k}", 0.01, status)
+def _member(tmp_path, name, k, error, t0=0.0, status="completed", spacing=0.01):
+    p = _case(tmp_path, f"{name}_m{k}", spacing, status)
     with xr.open_dataset(p, engine="h5netcdf") as f:
         ds = f.load()
     ds["front_error"] = ((), error, ds["front_error"].attrs)
@@ -237,3 +237,25 @@ def test_scour_figures_draw_means_with_bands_and_error_bars(tmp_path):
         names = ("scour_series", "scour_sd_sw", "gradients", "scour_extremes")
         out = study_figures(nc, None, {n: tmp_path / f"{n}_{members}.png" for n in names})
         assert len(out) == 4 and all(p.stat().st_size > 10_000 for p in out), out
+
+
+def test_convergence_with_spacing_in_the_report(tmp_path):
+    """Three spacings of one case (3 members each) and one other case: the report's convergence
+    table over the three, coarsest first, the relative change to each finer spacing, and the
+    verdict on the finest two (agree: their member values overlap)."""
+    from scoursph.study.report import convergence_lines
+    vals = {"c1": (0.04, [3.0, 3.1, 2.9]), "c2": (0.02, [2.0, 2.1, 1.9]), "c3": (0.01, [1.8, 2.1, 1.8]),
+            "other": (0.01, [5.0, 5.0, 5.1])}
+    paths, runs = {}, {}
+    for c, (dx, errs) in vals.items():
+        for k, e in enumerate(errs):
+            paths[f"{c}_m{k}"], runs[f"{c}_m{k}"] = _member(tmp_path, c, k, e, spacing=dx), (c, k)
+    cases = {c: {"spacing": dx, "av_alpha": 0.3 if c == "other" else 0.1} for c, (dx, _) in vals.items()}
+    ds = reduce_cases(paths, cases, runs=runs)
+    text = "\n".join(convergence_lines(ds))
+    assert text.startswith("## Convergence with spacing") and "Cases c1, c2, c3 (av_alpha = 0.1)" in text
+    assert "other" not in text                                   # a case alone at its axis values
+    row = next(ln for ln in text.splitlines() if ln.startswith("| front_error |"))
+    assert "| 3.00 [" in row and row.endswith("| -50 %, -5 % |"), row  # (2 - 3) / 2, (1.9 - 2) / 1.9
+    assert "- front_error: the finest two spacings agree within their intervals" in text
+    assert convergence_lines(reduce_cases({"a": _case(tmp_path, "a", 0.02)}, {"a": {"spacing": 0.02}})) == []

@@ -189,8 +189,9 @@ def reduce_cases(paths: Mapping[str, str | os.PathLike], cases: Mapping[str, Map
                   STATUS_OK if done == len(mine) else f"{done} of {len(mine)} members completed")
         c["status"] = xr.Variable(("case",), [status])
         c["message"] = xr.Variable(("case",), ["; ".join(m for m in c["member_message"].values.ravel().astype(str) if m)])
-        for a in axes:  # axes as coordinates over case (NaN / "" where a case has no value)
-            v = next((m.coords[a].values for m in refs[-len(mine):] if a in m.coords), _axis_value(a, None))
+        for a in axes:  # axes as coordinates over case, the study's values (NaN / "" where a case has none)
+            v = _axis_value(a, values[a]) if a in values else \
+                next((m.coords[a].values for m in refs[-len(mine):] if a in m.coords), _axis_value(a, None))
             c.coords[a] = xr.Variable(("case",), [v], attrs=axis_attrs(a))
         per_case.append(c)
     out = xr.concat(per_case, dim="case", join="outer", combine_attrs="drop", coords="minimal",

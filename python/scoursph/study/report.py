@@ -1,5 +1,6 @@
 """The study report: results/report.md with the trend table (case pairs compared over their
-members, when the study names pairs), the summary table, failed cases and every figure.
+members, when the study names pairs), the convergence with spacing (cases differing only in
+spacing), the summary table, failed cases and every figure.
 
 The summary table speaks the user's units: lengths in cm (the particle spacing in mm),
 dimensionless numbers such as hydraulic gradients to 3 significant figures; results/summary.csv
@@ -106,6 +107,64 @@ def trend_lines(ds: xr.Dataset) -> list[str]:
     return lines + [""] + words + [""]
 
 
+def _spacing_groups(ds: xr.Dataset) -> dict[str, list[str]]:
+    """Cases that differ only in spacing, by the values of the other axes; groups of two or more
+    cases, each ordered from the coarsest spacing to the finest."""
+    if "spacing" not in ds.coords:
+        return {}
+    others = [a for a in ds.attrs.get("axes", "").split() if a != "spacing"]
+    groups: dict[str, list[str]] = {}
+    for k, case in enumerate(ds["case"].values):
+        key = ", ".join(f"{a} = {ds[a].values[k]}" for a in others) or "all cases"
+        groups.setdefault(key, []).append(str(case))
+    order = lambda cs: sorted(cs, key=lambda c: -float(ds["spacing"].sel(case=c)))  # noqa: E731
+    return {k: order(v) for k, v in groups.items() if len({float(ds["spacing"].sel(case=c)) for c in v}) > 1}
+
+
+def convergence_lines(ds: xr.Dataset) -> list[str]:
+    """The spacing convergence of the scalar measures (cases differing only in spacing): per
+    spacing the ensemble mean with its 95 % interval, the relative change to the next finer
+    spacing, and whether the finest two agree within their intervals (Welch's interval of their
+    difference contains 0); no lines without such cases."""
+    from .reduce import STATUS_OK, compared_measures
+    from .statistics import welch_difference
+    groups = _spacing_groups(ds)
+    if not groups or "member" not in ds.dims:
+        return []
+    ok = ds["member_status"] == STATUS_OK
+    lines = ["## Convergence with spacing", ""]
+    for key, cases in groups.items():
+        lines += [f"Cases {', '.join(cases)} ({key}), coarsest first; the change is to the next finer spacing.", "",
+                  "| measure | " + " | ".join(f"{c} (Δd {1000 * float(ds['spacing'].sel(case=c)):.3g} mm)" for c in cases)
+                  + " | change, coarsest to finest |", "|---|" + "---|" * (len(cases) + 1)]
+        words = []
+        for v in compared_measures(ds):
+            unit, f = _shown(v, ds[v].attrs.get("units", ""))
+            u = "" if unit in ("", "1") else f" {unit}"
+            cells, means = [], []
+            for c in cases:
+                m, lo, hi = (float(ds[f"{v}_{x}"].sel(case=c)) for x in ("mean", "ci_lo", "ci_hi"))
+                means.append(m)
+                cells.append(f"{m * f:#.3g}{u}" + (f" [{lo * f:#.3g}, {hi * f:#.3g}]" if lo == lo else ""))
+            change = ", ".join("–" if not (b == b and b != 0) else f"{100 * (b - a) / abs(b):+.0f} %"
+                               for a, b in zip(means[:-1], means[1:]))
+            lines.append(f"| {v} | " + " | ".join(cells) + f" | {change} |")
+            vals = ds[v].where(ok)
+            d = welch_difference(vals.sel(case=cases[-2]).values, vals.sel(case=cases[-1]).values)
+            if d["verdict"] == "not resolved" and d["lo"] == d["lo"]:
+                words.append(f"- {v}: the finest two spacings agree within their intervals "
+                             f"(difference {_signed(d['diff'], f)}{u}, interval {_signed(d['lo'], f)} to "
+                             f"{_signed(d['hi'], f)}{u}).")
+            elif d["lo"] == d["lo"]:
+                words.append(f"- {v}: the finest two spacings differ beyond their intervals "
+                             f"(difference {_signed(d['diff'], f)}{u}, interval {_signed(d['lo'], f)} to "
+                             f"{_signed(d['hi'], f)}{u}): not converged.")
+            else:
+                words.append(f"- {v}: no interval (fewer than two completed members per case): convergence not judged.")
+        lines += [""] + words + [""]
+    return lines
+
+
 def write_markdown_report(summary_csv: str | os.PathLike, study_nc: str | os.PathLike,
                           figures: Sequence[str | os.PathLike], out_md: str | os.PathLike,
                           study: Mapping) -> Path:
@@ -115,14 +174,16 @@ def write_markdown_report(summary_csv: str | os.PathLike, study_nc: str | os.Pat
     with xr.open_dataset(study_nc, engine="h5netcdf") as ds:
         units = {v: ds[v].attrs.get("units", "") for v in ds.variables}
         names = {v: ds[v].attrs.get("long_name", v) for v in ds.variables}
-        trends = trend_lines(ds.load())
+        full = ds.load()
+        trends, convergence = trend_lines(full), convergence_lines(full)
     keys = [k for k in (rows[0].keys() if rows else []) if k != "message"]
     failed = [r for r in rows if r["status"] != "completed"]
     lines = [f"# Study {study['name']}", "",
              f"Base scene `{study['scene']}`, design `{study['design']}`, {len(rows)} cases "
              f"({len(rows) - len(failed)} completed, {len(failed)} failed or missing). "
              f"Generated {_dt.datetime.now(_dt.timezone.utc).isoformat(timespec='seconds')} "
-             f"from `{summary_csv}` and `{study_nc}`. " + _resolution(rows), "", *trends, "## Summary", "",
+             f"from `{summary_csv}` and `{study_nc}`. " + _resolution(rows), "", *trends, *convergence,
+             "## Summary", "",
              _table(rows, keys, units), "Columns: " + "; ".join(
                  f"`{k}` {names.get(k, k)}" for k in keys if k in names) + ".", ""]
     lines += ["## Failed or missing cases", ""]
