@@ -98,9 +98,8 @@ struct coupling_seepage {
     double *vp[4];            /* kick: v + tau a x, y; v + tau2 a x, y of the real slots [m s-1] */
     long rec_cap;             /* records of off, cnt, tid */
     long *off;                /* pairs of record k: buf[tid[k]].p[off[k] .. off[k] + cnt[k]) */
-    int *cnt, *tid;           /* tid -1: tbuf (real soil records) */
+    int *cnt, *tid;           /* tid: the thread whose buffer holds the record's pairs */
     struct seep_buf { struct seep_pair *p; long n, cap; } *buf; /* one pair buffer per thread */
-    struct seep_buf tbuf;     /* pairs of the real soil records (transpose_to_soil) */
     int nbuf;
     double kfac;              /* gamma_w / k of this evaluation [kg m-3 s-1] (coupling_seepage_pairs) */
     double kfac_base;         /* gamma_w / k with the configured k */
@@ -137,7 +136,6 @@ void coupling_seepage_free(struct sim *s)
     free(c->cnt);
     free(c->tid);
     for (int t = 0; t < c->nbuf; t++) free(c->buf[t].p);
-    free(c->tbuf.p);
     free(c->buf);
     free(c);
     s->seep = NULL;
@@ -208,7 +206,7 @@ static inline int source_code(const struct sim *s, long j)
 static inline struct seep_pair *pairs_of(const struct coupling_seepage *c, long k, int *np)
 {
     *np = c->cnt[k];
-    return (c->tid[k] < 0 ? c->tbuf.p : c->buf[c->tid[k]].p) + c->off[k];
+    return c->buf[c->tid[k]].p + c->off[k];
 }
 
 /* Make room in buffer b for m more pairs; -1 when memory runs out. */
@@ -229,14 +227,13 @@ struct seep_hits {
     double dx[SEEP_HIT_CHUNK], dy[SEEP_HIT_CHUNK], w[SEEP_HIT_CHUNK];
 };
 
-/* Soil neighbours of water record k (real or ghost) within the support (r = 0 included:
- * overlapping lattices) appended to b in cell order with W; a real record also gets n, S and the
- * drag weight omega = chi / S.  Only the soil records are tested, then (where the record has soil
+/* Soil neighbours of real water record k within the support (r = 0 included: overlapping
+ * lattices) appended to b in cell order with W, and n, S and the drag weight omega = chi / S.  Only the soil records are tested, then (where the record has soil
  * neighbours: B_a is not needed otherwise) the no-slip wall records: those of a neighbour row
  * [r0, re) are one run of the soil view and of the wall view (pair_views.c), in the same order, so
  * the hits, the pairs and each of the sums (S_a, n, B_a accumulate apart) are those of a scan of
  * the whole row.  Candidates are selected without branches, then only the hits are weighed.  The
- * soil records' lists are these lists transposed (transpose_to_soil). */
+ * soil records' lists hold the same pairs seen from the soil (fill_soil_record). */
 static inline int row_hits(const struct pair_vrec *cand, long cb, long ce, double x, double y, double supp2,
                            struct seep_hits *h)
 {
@@ -292,7 +289,7 @@ static int fill_record(struct sim *s, const struct kernel_cubic *kc, long k, str
     }
     c->off[k] = m0;
     c->cnt[k] = (int)(b->n - m0);
-    if (c->cnt[k] == 0 || a->idx >= s->n) return 0; /* ghosts: n, S of their source (sync_ghosts) */
+    if (c->cnt[k] == 0) return 0;
     for (int r = 0; r < 3; r++) {
         const long r0 = vw->pre[rb[r]], r1 = vw->pre[re[r]];
         for (long cb = r0; cb < r1; cb += SEEP_HIT_CHUNK) {
@@ -316,61 +313,71 @@ static int fill_record(struct sim *s, const struct kernel_cubic *kc, long k, str
     return 0;
 }
 
-/* Pair lists of the real soil records: the water records (real and ghost) whose lists hold them,
- * in ascending record order, with the same W.  That is the list a search from the soil record
- * would give, in its order: a soil record's neighbour rows are ascending, disjoint runs of
- * records; the pair test is symmetric (same cells, same r^2 from x_a - x_i or x_i - x_a, so the
- * same W).  Serial (counts, offsets, fill), in fixed order. */
-static int transpose_to_soil(struct sim *s, struct coupling_seepage *c)
+/* Pair list of real soil record k: the water records (real and ghost) within its support, in
+ * ascending record order, with W, searched from the soil record over the water view (a gather:
+ * the record writes only its own list).  That is the transpose of the water records' lists
+ * (fill_record): a soil record's neighbour rows are ascending, disjoint runs of records, and the
+ * pair test is symmetric (same cells; x_i - x_a = -(x_a - x_i) exactly, so the same r^2 and the
+ * same W).  c is set by coupling_seepage_soil. */
+static int fill_soil_record(struct sim *s, const struct kernel_cubic *kc, long k, struct seep_buf *b)
 {
-    const struct pair_data *pd = s->pd;
-    const struct pair_view *vw = pair_views_get(s, PAIR_VIEW_WATER), *vs = pair_views_get(s, PAIR_VIEW_SOIL);
-    const long nw = vw->pre[s->n + s->n_ghost], ns = vs->pre[s->n + s->n_ghost];
-    struct seep_buf *tb = &c->tbuf;
-    for (long v = 0; v < nw; v++) { /* the water records in record order */
-        const long k = vw->rec[v].k;
-        int np;
-        const struct seep_pair *pp = pairs_of(c, k, &np);
-        for (int p = 0; p < np; p++)
-            if (!PAIR_GHOST(pp[p].sf)) c->cnt[pp[p].k]++; /* real soil */
-    }
-    long m = 0;
-    for (long v = 0; v < ns; v++) { /* the real soil records in record order */
-        if (PAIR_GHOST(vs->sf[v])) continue;
-        const long k = vs->rec[v].k;
-        c->off[k] = m;
-        c->tid[k] = -1;
-        m += c->cnt[k];
-        c->cnt[k] = 0;
-    }
-    tb->n = 0;
-    if (buf_room(tb, m)) return -1;
-    tb->n = m;
-    for (long v = 0; v < nw; v++) {
-        const long k = vw->rec[v].k;
-        int np;
-        const struct seep_pair *pp = pairs_of(c, k, &np);
-        if (np == 0) continue;
-        const int sf = source_code(s, pd[k].idx);
-        for (int p = 0; p < np; p++) {
-            const long kk = pp[p].k;
-            if (!PAIR_GHOST(pp[p].sf)) tb->p[c->off[kk] + c->cnt[kk]++] = (struct seep_pair){ (int)k, sf, pp[p].w, 0.0 };
+    struct coupling_seepage *c = s->seep;
+    const struct pair_data *a = &s->pd[k];
+    const double supp2 = s->support * s->support;
+    const struct pair_view *vw = pair_views_get(s, PAIR_VIEW_WATER);
+    long m0 = b->n;
+    long rb[3], re[3];
+    struct seep_hits hs;
+    neighbour_cells_rows_of(&s->grid, k, rb, re);
+    for (int r = 0; r < 3; r++) {
+        const long r0 = vw->pre[rb[r]], r1 = vw->pre[re[r]];
+        if (buf_room(b, r1 - r0)) return -1;
+        for (long cb = r0; cb < r1; cb += SEEP_HIT_CHUNK) {
+            long ce = r1 - cb > SEEP_HIT_CHUNK ? cb + SEEP_HIT_CHUNK : r1;
+            int nh = row_hits(vw->rec, cb, ce, a->x, a->y, supp2, &hs);
+            seep_hit_weights(kc, nh, &hs);
+            for (int h = 0; h < nh; h++) {
+                const long kw = vw->rec[cb + hs.off[h]].k;
+                b->p[b->n++] = (struct seep_pair){ (int)kw, source_code(s, s->pd[kw].idx), hs.w[h], 0.0 };
+            }
         }
     }
+    c->off[k] = m0;
+    c->cnt[k] = (int)(b->n - m0);
     return 0;
 }
 
 /* Ghost slots take n and S of their source: a ghost far out in the mirror / periodic band has
- * a truncated neighbourhood, so its own sums would be wrong. */
+ * a truncated neighbourhood, so its own sums would be wrong.  Inside a parallel region, after
+ * the real slots' values are set. */
 static void sync_ghosts(struct sim *s, struct coupling_seepage *c)
 {
     const long n = s->n, nall = s->n + s->n_ghost;
+#pragma omp for schedule(static) nowait
     for (long g = n; g < nall; g++) {
         long src = s->ghost_src[g - n];
         c->por[g] = c->por[src];
         c->cov[g] = c->cov[src];
         c->omg[g] = c->omg[src];
     }
+}
+
+/* Defaults of record k's slot and its pair list: a real water record's soil neighbours (with n,
+ * S, omega) or a real soil record's water neighbours; ghost records have no list. */
+static int pairs_of_record(struct sim *s, const struct kernel_cubic *kc, long k, int t, struct seep_buf *b)
+{
+    struct coupling_seepage *c = s->seep;
+    const struct pair_data *d = &s->pd[k];
+    c->tid[k] = t;
+    c->off[k] = 0;
+    c->cnt[k] = 0;
+    if (d->idx >= s->n) return 0; /* a ghost: n, S of its source (sync_ghosts) */
+    c->por[d->idx] = d->type == SPH_FLUID ? 1.0 : 0.0; /* free water 1; walls, screens 0 */
+    c->cov[d->idx] = c->omg[d->idx] = 0.0;
+    s->rho_rates[d->idx] = s->rho[d->idx]; /* the densities of these pairs, for a checkpoint's rebuild */
+    if (d->type == SPH_FLUID) return fill_record(s, kc, k, b);
+    if (d->type == SPH_SOIL) return fill_soil_record(s, kc, k, b);
+    return 0;
 }
 
 int coupling_seepage_pairs(struct sim *s)
@@ -394,21 +401,10 @@ int coupling_seepage_pairs(struct sim *s)
         struct seep_buf *b = &c->buf[t];
         b->n = 0;
 #pragma omp for schedule(dynamic, 128) /* pairs only near soil: balance them (gather, same result) */
-        for (long k = 0; k < nall; k++) { /* defaults, then the pairs of the water records */
-            const struct pair_data *d = &s->pd[k];
-            c->por[d->idx] = d->type == SPH_FLUID ? 1.0 : 0.0; /* free water 1; walls, screens 0 */
-            c->cov[d->idx] = c->omg[d->idx] = 0.0;
-            c->tid[k] = t;
-            c->off[k] = 0;
-            c->cnt[k] = 0;
-            if (d->type == SPH_FLUID) bad |= fill_record(s, &kc, k, b) != 0; /* ghosts too: transposed */
-        }
+        for (long k = 0; k < nall; k++) bad |= pairs_of_record(s, &kc, k, t, b) != 0;
+        sync_ghosts(s, c);
     }
-    if (!bad) bad = transpose_to_soil(s, c) != 0;
     if (bad) return sim_error(s, SPH_ENOMEM, "coupling_seepage_pairs: out of memory for the pair lists");
-    sync_ghosts(s, c);
-    /* the densities of these pairs, from which a checkpoint's reader rebuilds them */
-    memcpy(s->rho_rates, s->rho, (size_t)s->n * sizeof(double));
     return 0;
 }
 
@@ -574,25 +570,28 @@ void coupling_seepage_kick(struct sim *s, const double *vx, const double *vy, co
 {
     struct coupling_seepage *c = s->seep;
     const long nall = s->n + s->n_ghost, n = s->n;
-    for (int m = 0; m < 4; m++) memset(c->dv[m], 0, (size_t)n * sizeof(double));
-    /* v* = v + tau a of every real slot, once (a pair's other side is always a real slot) */
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; i++) {
-        c->vp[0][i] = vx[i] + tau * ax[i];
-        c->vp[1][i] = vy[i] + tau * ay[i];
-        if (tau2 > 0.0) {
-            c->vp[2][i] = vx[i] + tau2 * ax[i];
-            c->vp[3][i] = vy[i] + tau2 * ay[i];
+#pragma omp parallel
+    {
+        /* v* = v + tau a of every real slot, once (a pair's other side is always a real slot) */
+#pragma omp for schedule(static)
+        for (long i = 0; i < n; i++) {
+            c->vp[0][i] = vx[i] + tau * ax[i];
+            c->vp[1][i] = vy[i] + tau * ay[i];
+            if (tau2 > 0.0) {
+                c->vp[2][i] = vx[i] + tau2 * ax[i];
+                c->vp[3][i] = vy[i] + tau2 * ay[i];
+            }
         }
-    }
-#pragma omp parallel for schedule(dynamic, 64)
-    for (long k = 0; k < nall; k++) {
-        const struct pair_data *d = &s->pd[k];
-        if (d->idx >= n || c->cnt[k] == 0) continue;
-        double out[4];
-        if (tau2 > 0.0) kick_one(s, c, k, tau, tau2, out, 2);
-        else kick_one(s, c, k, tau, 0.0, out, 1);
-        for (int m = 0; m < 4; m++) c->dv[m][d->idx] = out[m];
+        /* every real slot is one record: its dv, 0 without pairs (and over tau2 without tau2) */
+#pragma omp for schedule(dynamic, 64)
+        for (long k = 0; k < nall; k++) {
+            const struct pair_data *d = &s->pd[k];
+            if (d->idx >= n) continue;
+            double out[4] = { 0.0, 0.0, 0.0, 0.0 };
+            if (c->cnt[k] > 0 && tau2 > 0.0) kick_one(s, c, k, tau, tau2, out, 2);
+            else if (c->cnt[k] > 0) kick_one(s, c, k, tau, 0.0, out, 1);
+            for (int m = 0; m < 4; m++) c->dv[m][d->idx] = out[m];
+        }
     }
 }
 
