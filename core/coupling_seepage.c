@@ -434,7 +434,7 @@ void coupling_seepage_water(struct sim *s)
     const long nall = s->n + s->n_ghost, n = s->n;
     const double gx = s->par.gravity[0], gy = s->par.gravity[1];
     const double bx = s->par.water_body_force[0], by = s->par.water_body_force[1];
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, 64) /* water and soil lie in parts of the cell order */
     for (long k = 0; k < nall; k++) {
         const struct pair_data *d = &s->pd[k];
         long i = d->idx;
@@ -484,7 +484,7 @@ void coupling_seepage_soil(struct sim *s)
 {
     struct coupling_seepage *c = s->seep;
     const long nall = s->n + s->n_ghost, n = s->n;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, 64) /* water and soil lie in parts of the cell order */
     for (long k = 0; k < nall; k++) {
         struct pair_data *d = &s->pd[k];
         if (s->type[d->idx] == SPH_SCREEN) d->type = SPH_SCREEN; /* back to invisible for water */
@@ -499,7 +499,7 @@ void coupling_seepage_coefficients(struct sim *s)
 {
     struct coupling_seepage *c = s->seep;
     const long nall = s->n + s->n_ghost, n = s->n;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static, 64) /* water and soil lie in parts of the cell order */
     for (long k = 0; k < nall; k++) { /* the same arithmetic as coupling_seepage_water and _soil */
         const struct pair_data *d = &s->pd[k];
         if (d->idx >= n) continue;

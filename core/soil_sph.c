@@ -373,7 +373,8 @@ static int chunk_has_soil(const int *type, long b, long e)
 static void soil_stress_rates(struct sim *s)
 {
     const long n = s->n;
-#pragma omp parallel for schedule(static)
+    /* chunks dealt round robin: the soil lies in one part of the cell order */
+#pragma omp parallel for schedule(static, 1)
     for (long b = 0; b < n; b += SOIL_PASS_CHUNK) {
         const long m = n - b > SOIL_PASS_CHUNK ? SOIL_PASS_CHUNK : n - b;
         if (chunk_has_soil(s->type, b, b + m))
@@ -520,7 +521,8 @@ static void kick_stress_range(const struct sim *s, long b, long e, double half, 
 void soil_sph_kick_stress(struct sim *s, double half, int to_half)
 {
     const long n = s->n;
-#pragma omp parallel for schedule(static)
+    /* chunks dealt round robin: the soil lies in one part of the cell order */
+#pragma omp parallel for schedule(static, 1)
     for (long b = 0; b < n; b += SOIL_PASS_CHUNK) {
         const long e = n - b > SOIL_PASS_CHUNK ? b + SOIL_PASS_CHUNK : n;
         if (chunk_has_soil(s->type, b, e)) kick_stress_range(s, b, e, half, to_half);
