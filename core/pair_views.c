@@ -21,6 +21,9 @@
  * record's mass is m_w rho_s0 / rho0 and a screen record is a wall (pair_views_walls_for_soil).
  */
 #include <stdlib.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 #include "sim.h"
 #include "pair_views.h"
 
@@ -76,40 +79,81 @@ static int reserve(struct sim *s, struct pair_views *pv, long nall)
     return 0;
 }
 
+/* The view a record of type t belongs to, as a bit per view. */
+static inline unsigned views_of(int t)
+{
+    unsigned b = 0;
+    if (t == SPH_FLUID) b |= 1u << PAIR_VIEW_WATER;
+    if (t == SPH_SOIL) b |= 1u << PAIR_VIEW_SOIL;
+    if (t == SPH_WALL) b |= 1u << PAIR_VIEW_WALL;
+    if (t == SPH_FLUID || t == SPH_WALL || t == SPH_WALL_REPULSIVE) b |= 1u << PAIR_VIEW_FLUID_LOOP;
+    if (t == SPH_SOIL || t == SPH_WALL || t == SPH_SCREEN) b |= 1u << PAIR_VIEW_SOIL_LOOP;
+    return b;
+}
+
+/* Records [b, e) into the views, m[v] the records of view v before record b. */
+static void build_range(struct sim *s, struct pair_views *pv, double vs_frac, long b, long e, long m[PAIR_NVIEW])
+{
+    const struct pair_data *pd = s->pd;
+    struct pair_view *vs = &pv->view[PAIR_VIEW_SOIL], *vwl = &pv->view[PAIR_VIEW_WALL];
+    const double rho0 = s->par.rho0;
+    for (long k = b; k < e; k++) {
+        const struct pair_data *d = &pd[k];
+        const unsigned in = views_of(d->type);
+        const struct pair_vrec r = { d->x, d->y, (int)k, d->type };
+        for (int v = 0; v < PAIR_NVIEW; v++) {
+            struct pair_view *w = &pv->view[v];
+            w->pre[k] = m[v];
+            if (in & (1u << v)) w->rec[m[v]++] = r;
+        }
+        if (d->type == SPH_SOIL) {
+            long j = m[PAIR_VIEW_SOIL] - 1;
+            vs->v[j] = d->m / d->rho;
+            vs->nf[j] = 1.0 - vs_frac * d->rho;
+            vs->sf[j] = pair_views_source_code(s->n, s->ghost_src, s->ghost_flip, d->idx);
+        }
+        if (d->type == SPH_WALL) vwl->v[m[PAIR_VIEW_WALL] - 1] = s->mass[d->idx] / rho0;
+    }
+}
+
+/* In parallel without atomics: each thread counts the records of each view in its block of
+ * records, then fills its block from the counts of the blocks before it, so every view is in
+ * record order whatever the thread count. */
 int pair_views_build(struct sim *s, double vs_frac)
 {
     struct pair_views *pv = s->views;
     const long nall = s->n + s->n_ghost;
     int rc = reserve(s, pv, nall);
     if (rc) return rc;
-    const struct pair_data *pd = s->pd;
-    long m[PAIR_NVIEW] = { 0 };
-    struct pair_view *vw = &pv->view[PAIR_VIEW_WATER], *vs = &pv->view[PAIR_VIEW_SOIL];
-    struct pair_view *vwl = &pv->view[PAIR_VIEW_WALL];
-    struct pair_view *vf = &pv->view[PAIR_VIEW_FLUID_LOOP], *vsl = &pv->view[PAIR_VIEW_SOIL_LOOP];
-    const double rho0 = s->par.rho0;
-    for (long k = 0; k < nall; k++) {
-        const struct pair_data *d = &pd[k];
-        const int t = d->type;
-        for (int v = 0; v < PAIR_NVIEW; v++) pv->view[v].pre[k] = m[v];
-        const struct pair_vrec e = { d->x, d->y, (int)k, t };
-        if (t == SPH_FLUID) vw->rec[m[PAIR_VIEW_WATER]++] = e;
-        if (t == SPH_SOIL) {
-            long j = m[PAIR_VIEW_SOIL]++;
-            vs->rec[j] = e;
-            vs->v[j] = d->m / d->rho;
-            vs->nf[j] = 1.0 - vs_frac * d->rho;
-            vs->sf[j] = pair_views_source_code(s->n, s->ghost_src, s->ghost_flip, d->idx);
+#ifdef _OPENMP
+    const int ntmax = omp_get_max_threads();
+#else
+    const int ntmax = 1;
+#endif
+    long blk[ntmax][PAIR_NVIEW]; /* records of each view in each thread's block */
+#pragma omp parallel
+    {
+#ifdef _OPENMP
+        const int t = omp_get_thread_num(), nt = omp_get_num_threads();
+#else
+        const int t = 0, nt = 1;
+#endif
+        const long b = nall * t / nt, e = nall * (t + 1) / nt;
+        long m[PAIR_NVIEW] = { 0 };
+        for (long k = b; k < e; k++) {
+            const unsigned in = views_of(s->pd[k].type);
+            for (int v = 0; v < PAIR_NVIEW; v++) m[v] += (in >> v) & 1u;
         }
-        if (t == SPH_WALL) {
-            long j = m[PAIR_VIEW_WALL]++;
-            vwl->rec[j] = e;
-            vwl->v[j] = s->mass[d->idx] / rho0;
+        for (int v = 0; v < PAIR_NVIEW; v++) blk[t][v] = m[v];
+#pragma omp barrier
+        for (int v = 0; v < PAIR_NVIEW; v++) {
+            m[v] = 0;
+            for (int u = 0; u < t; u++) m[v] += blk[u][v];
         }
-        if (t == SPH_FLUID || t == SPH_WALL || t == SPH_WALL_REPULSIVE) vf->rec[m[PAIR_VIEW_FLUID_LOOP]++] = e;
-        if (t == SPH_SOIL || t == SPH_WALL || t == SPH_SCREEN) vsl->rec[m[PAIR_VIEW_SOIL_LOOP]++] = e;
+        build_range(s, pv, vs_frac, b, e, m);
+        if (t == nt - 1)
+            for (int v = 0; v < PAIR_NVIEW; v++) pv->view[v].pre[nall] = m[v];
     }
-    for (int v = 0; v < PAIR_NVIEW; v++) pv->view[v].pre[nall] = m[v];
     return 0;
 }
 
