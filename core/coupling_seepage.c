@@ -228,8 +228,9 @@ struct seep_hits {
 };
 
 /* Soil neighbours of real water record k within the support (r = 0 included: overlapping
- * lattices) appended to b in cell order with W, and n, S and the drag weight omega = chi / S.  Only the soil records are tested, then (where the record has soil
- * neighbours: B_a is not needed otherwise) the no-slip wall records: those of a neighbour row
+ * lattices) appended to b in cell order with W, and n, S and the drag weight omega = chi / S.
+ * Only the soil records are tested, then (where the record has soil neighbours: B_a is not
+ * needed otherwise) the no-slip wall records: those of a neighbour row
  * [r0, re) are one run of the soil view and of the wall view (pair_views.c), in the same order, so
  * the hits, the pairs and each of the sums (S_a, n, B_a accumulate apart) are those of a scan of
  * the whole row.  Candidates are selected without branches, then only the hits are weighed.  The
@@ -565,34 +566,38 @@ static inline __attribute__((always_inline)) void kick_one(const struct sim *s, 
     out[3] = nt == 2 ? -tau2 * d3 / a->m : 0.0;
 }
 
-void coupling_seepage_kick(struct sim *s, const double *vx, const double *vy, const double *ax, const double *ay,
-                           double tau, double tau2)
+void coupling_seepage_kick_loops(struct sim *s, const double *vx, const double *vy, const double *ax,
+                                 const double *ay, double tau, double tau2)
 {
     struct coupling_seepage *c = s->seep;
     const long nall = s->n + s->n_ghost, n = s->n;
-#pragma omp parallel
-    {
-        /* v* = v + tau a of every real slot, once (a pair's other side is always a real slot) */
+    /* v* = v + tau a of every real slot, once (a pair's other side is always a real slot) */
 #pragma omp for schedule(static)
-        for (long i = 0; i < n; i++) {
-            c->vp[0][i] = vx[i] + tau * ax[i];
-            c->vp[1][i] = vy[i] + tau * ay[i];
-            if (tau2 > 0.0) {
-                c->vp[2][i] = vx[i] + tau2 * ax[i];
-                c->vp[3][i] = vy[i] + tau2 * ay[i];
-            }
-        }
-        /* every real slot is one record: its dv, 0 without pairs (and over tau2 without tau2) */
-#pragma omp for schedule(dynamic, 64)
-        for (long k = 0; k < nall; k++) {
-            const struct pair_data *d = &s->pd[k];
-            if (d->idx >= n) continue;
-            double out[4] = { 0.0, 0.0, 0.0, 0.0 };
-            if (c->cnt[k] > 0 && tau2 > 0.0) kick_one(s, c, k, tau, tau2, out, 2);
-            else if (c->cnt[k] > 0) kick_one(s, c, k, tau, 0.0, out, 1);
-            for (int m = 0; m < 4; m++) c->dv[m][d->idx] = out[m];
+    for (long i = 0; i < n; i++) {
+        c->vp[0][i] = vx[i] + tau * ax[i];
+        c->vp[1][i] = vy[i] + tau * ay[i];
+        if (tau2 > 0.0) {
+            c->vp[2][i] = vx[i] + tau2 * ax[i];
+            c->vp[3][i] = vy[i] + tau2 * ay[i];
         }
     }
+    /* every real slot is one record: its dv, 0 without pairs (and over tau2 without tau2) */
+#pragma omp for schedule(dynamic, 64)
+    for (long k = 0; k < nall; k++) {
+        const struct pair_data *d = &s->pd[k];
+        if (d->idx >= n) continue;
+        double out[4] = { 0.0, 0.0, 0.0, 0.0 };
+        if (c->cnt[k] > 0 && tau2 > 0.0) kick_one(s, c, k, tau, tau2, out, 2);
+        else if (c->cnt[k] > 0) kick_one(s, c, k, tau, 0.0, out, 1);
+        for (int m = 0; m < 4; m++) c->dv[m][d->idx] = out[m];
+    }
+}
+
+void coupling_seepage_kick(struct sim *s, const double *vx, const double *vy, const double *ax, const double *ay,
+                           double tau, double tau2)
+{
+#pragma omp parallel
+    coupling_seepage_kick_loops(s, vx, vy, ax, ay, tau, tau2);
 }
 
 const double *coupling_seepage_dv(const struct sim *s, int which)

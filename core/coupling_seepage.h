@@ -35,6 +35,11 @@ void coupling_seepage_coefficients(struct sim *s);
 void coupling_seepage_kick(struct sim *s, const double *vx, const double *vy, const double *ax, const double *ay,
                            double tau, double tau2);
 
+/* coupling_seepage_kick as worksharing loops, for a caller's parallel region: called by every
+ * thread of the region; dv is complete when it returns (its last loop ends in a barrier). */
+void coupling_seepage_kick_loops(struct sim *s, const double *vx, const double *vy, const double *ax,
+                                 const double *ay, double tau, double tau2);
+
 /* Velocity changes of the last coupling_seepage_kick (NULL without coupling). */
 const double *coupling_seepage_dv(const struct sim *s, int which);
 

@@ -177,37 +177,45 @@ static int kick_and_check(struct sim *s, double half)
     long nonfinite = 0;
     const int energy = s->par.max_energy_gain > 0.0;
     const double *g = s->par.gravity, *lo = s->par.domain_lo;
-    if (s->par.seepage && half > 0.0) coupling_seepage_kick(s, s->vxh, s->vyh, kx, ky, half, 0.0);
     const double *dvx = coupling_seepage_dv(s, 0), *dvy = coupling_seepage_dv(s, 1);
-    if (half > 0.0 && s->n_soil > 0 && !mr) soil_sph_kick_stress(s, half, 0); /* before the checks read it */
-#pragma omp parallel for schedule(static, 64) reduction(max : rho_err, v2max, a2max) \
-    reduction(+ : nonfinite, ek, ep, ep_lo)
-    for (long i = 0; i < n; i++) {
-        const int t = s->type[i];
-        if (t != SPH_FLUID && t != SPH_SOIL) continue;
-        if (half > 0.0) {
-            s->vx[i] = s->vxh[i] + half * kx[i] + (dvx ? dvx[i] : 0.0);
-            s->vy[i] = s->vyh[i] + half * ky[i] + (dvy ? dvy[i] : 0.0);
-            if (cont && !(mr && t == SPH_SOIL)) s->rho[i] = s->rhoh[i] + half * s->drho[i];
+    const int drag = s->par.seepage && half > 0.0, stress = half > 0.0 && s->n_soil > 0 && !mr;
+#pragma omp parallel
+    {
+        /* the drag's dv (complete after its loops), the stress kick (the checks read it: a barrier) */
+        if (drag) coupling_seepage_kick_loops(s, s->vxh, s->vyh, kx, ky, half, 0.0);
+        if (stress) {
+            soil_sph_kick_stress_loop(s, half, 0);
+#pragma omp barrier
         }
-        if (t == SPH_SOIL && drive) soil_sph_drive(s, i);
-        /* soil: finite state only (its density is not checked against rho0; driven
-         * particles' accelerations move nothing and do not limit the step) */
-        double e = t == SPH_FLUID ? fabs(s->rho[i] * inv_rho0 - 1.0) : 0.0;
-        if (t == SPH_SOIL && !isfinite(s->rho[i] + s->sxx[i] + s->syy[i] + s->szz[i] + s->sxy[i])) e = NAN;
-        double v2 = s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i];
-        double a2 = (t == SPH_SOIL && drive) ? 0.0 : s->ax[i] * s->ax[i] + s->ay[i] * s->ay[i];
-        if (energy) { /* mechanical energy; E_p = -m g.r, and the same above domain_lo */
-            const double m = s->mass[i];
-            ek += 0.5 * m * v2;
-            ep -= m * (g[0] * s->x[i] + g[1] * s->y[i]);
-            ep_lo -= m * (g[0] * (s->x[i] - lo[0]) + g[1] * (s->y[i] - lo[1]));
-        }
-        if (!isfinite(e) || !isfinite(v2) || !isfinite(a2)) nonfinite++;
-        else {
-            if (e > rho_err) rho_err = e;
-            if (v2 > v2max) v2max = v2;
-            if (a2 > a2max) a2max = a2;
+#pragma omp for schedule(static, 64) reduction(max : rho_err, v2max, a2max) \
+        reduction(+ : nonfinite, ek, ep, ep_lo)
+        for (long i = 0; i < n; i++) {
+            const int t = s->type[i];
+            if (t != SPH_FLUID && t != SPH_SOIL) continue;
+            if (half > 0.0) {
+                s->vx[i] = s->vxh[i] + half * kx[i] + (dvx ? dvx[i] : 0.0);
+                s->vy[i] = s->vyh[i] + half * ky[i] + (dvy ? dvy[i] : 0.0);
+                if (cont && !(mr && t == SPH_SOIL)) s->rho[i] = s->rhoh[i] + half * s->drho[i];
+            }
+            if (t == SPH_SOIL && drive) soil_sph_drive(s, i);
+            /* soil: finite state only (its density is not checked against rho0; driven
+             * particles' accelerations move nothing and do not limit the step) */
+            double e = t == SPH_FLUID ? fabs(s->rho[i] * inv_rho0 - 1.0) : 0.0;
+            if (t == SPH_SOIL && !isfinite(s->rho[i] + s->sxx[i] + s->syy[i] + s->szz[i] + s->sxy[i])) e = NAN;
+            double v2 = s->vx[i] * s->vx[i] + s->vy[i] * s->vy[i];
+            double a2 = (t == SPH_SOIL && drive) ? 0.0 : s->ax[i] * s->ax[i] + s->ay[i] * s->ay[i];
+            if (energy) { /* mechanical energy; E_p = -m g.r, and the same above domain_lo */
+                const double m = s->mass[i];
+                ek += 0.5 * m * v2;
+                ep -= m * (g[0] * s->x[i] + g[1] * s->y[i]);
+                ep_lo -= m * (g[0] * (s->x[i] - lo[0]) + g[1] * (s->y[i] - lo[1]));
+            }
+            if (!isfinite(e) || !isfinite(v2) || !isfinite(a2)) nonfinite++;
+            else {
+                if (e > rho_err) rho_err = e;
+                if (v2 > v2max) v2max = v2;
+                if (a2 > a2max) a2max = a2;
+            }
         }
     }
     const struct step_measure m = { rho_err, v2max, a2max, nonfinite, ek, ep, ep_lo };
@@ -229,37 +237,41 @@ static int kick_drift(struct sim *s, double dt)
     const int mr = sim_multirate(s);
     /* drag over dt/2 and dt; multi-rate too with the whole a, so that the relative velocity it
      * predicts includes the soil's own forces of the substeps (the steady state is Darcy's) */
-    if (s->par.seepage) coupling_seepage_kick(s, s->vx, s->vy, s->ax, s->ay, half, dt);
     const double *dhx = coupling_seepage_dv(s, 0), *dhy = coupling_seepage_dv(s, 1);
     const double *dpx = coupling_seepage_dv(s, 2), *dpy = coupling_seepage_dv(s, 3);
-#pragma omp parallel for schedule(static, 64) reduction(max : first_out)
-    for (long i = 0; i < n; i++) {
-        const int t = s->type[i];
-        if (t != SPH_FLUID && t != SPH_SOIL) continue;
-        const int driven = t == SPH_SOIL && drive, xs = xsph && t == SPH_FLUID; /* no XSPH for soil */
-        const double cx = dhx ? dhx[i] : 0.0, cy = dhy ? dhy[i] : 0.0;
-        if (mr && t == SPH_SOIL) { /* multi-rate: the outer half kick; the soil moves in the substeps */
-            integrator_substeps_outer_kick(s, i, half, cx, cy);
-            continue;
+    const int drag = s->par.seepage, stress = s->n_soil > 0 && !mr;
+#pragma omp parallel
+    {
+        if (drag) coupling_seepage_kick_loops(s, s->vx, s->vy, s->ax, s->ay, half, dt); /* dv complete after it */
+#pragma omp for schedule(static, 64) reduction(max : first_out) nowait
+        for (long i = 0; i < n; i++) {
+            const int t = s->type[i];
+            if (t != SPH_FLUID && t != SPH_SOIL) continue;
+            const int driven = t == SPH_SOIL && drive, xs = xsph && t == SPH_FLUID; /* no XSPH for soil */
+            const double cx = dhx ? dhx[i] : 0.0, cy = dhy ? dhy[i] : 0.0;
+            if (mr && t == SPH_SOIL) { /* multi-rate: the outer half kick; the soil moves in the substeps */
+                integrator_substeps_outer_kick(s, i, half, cx, cy);
+                continue;
+            }
+            double vhx = driven ? s->par.soil_shear_rate * s->y[i] : s->vx[i] + half * s->ax[i] + cx;
+            double vhy = driven ? 0.0 : s->vy[i] + half * s->ay[i] + cy;
+            double x = s->x[i] + dt * (vhx + (xs ? s->xsx[i] : 0.0));
+            double y = s->y[i] + dt * (vhy + (xs ? s->xsy[i] : 0.0));
+            if (per_x) { if (x >= hi[0]) x -= hi[0] - lo[0]; else if (x < lo[0]) x += hi[0] - lo[0]; }
+            if (per_y) { if (y >= hi[1]) y -= hi[1] - lo[1]; else if (y < lo[1]) y += hi[1] - lo[1]; }
+            if (boundary_store_drift(s, i, x, y, vhx, vhy, tol) && i > first_out) first_out = i;
+            /* predicted full-step values for the rate evaluation (coupling: v + dt a + dv(dt)), from
+             * the stored half-step velocity (reflected at a free-slip side) */
+            s->vx[i] = s->vxh[i] + half * s->ax[i] + (dpx ? dpx[i] - cx : 0.0);
+            s->vy[i] = s->vyh[i] + half * s->ay[i] + (dpy ? dpy[i] - cy : 0.0);
+            if (cont) {
+                s->rhoh[i] = s->rho[i] + half * s->drho[i];
+                s->rho[i] = s->rhoh[i] + half * s->drho[i];
+            }
+            if (driven) soil_sph_drive(s, i);
         }
-        double vhx = driven ? s->par.soil_shear_rate * s->y[i] : s->vx[i] + half * s->ax[i] + cx;
-        double vhy = driven ? 0.0 : s->vy[i] + half * s->ay[i] + cy;
-        double x = s->x[i] + dt * (vhx + (xs ? s->xsx[i] : 0.0));
-        double y = s->y[i] + dt * (vhy + (xs ? s->xsy[i] : 0.0));
-        if (per_x) { if (x >= hi[0]) x -= hi[0] - lo[0]; else if (x < lo[0]) x += hi[0] - lo[0]; }
-        if (per_y) { if (y >= hi[1]) y -= hi[1] - lo[1]; else if (y < lo[1]) y += hi[1] - lo[1]; }
-        if (boundary_store_drift(s, i, x, y, vhx, vhy, tol) && i > first_out) first_out = i;
-        /* predicted full-step values for the rate evaluation (coupling: v + dt a + dv(dt)), from
-         * the stored half-step velocity (reflected at a free-slip side) */
-        s->vx[i] = s->vxh[i] + half * s->ax[i] + (dpx ? dpx[i] - cx : 0.0);
-        s->vy[i] = s->vyh[i] + half * s->ay[i] + (dpy ? dpy[i] - cy : 0.0);
-        if (cont) {
-            s->rhoh[i] = s->rho[i] + half * s->drho[i];
-            s->rho[i] = s->rhoh[i] + half * s->drho[i];
-        }
-        if (driven) soil_sph_drive(s, i);
+        if (stress) soil_sph_kick_stress_loop(s, half, 1); /* the stress only: no wait for the drift */
     }
-    if (s->n_soil > 0 && !mr) soil_sph_kick_stress(s, half, 1);
     if (first_out >= 0) {
         long i = first_out;
         return sim_error(s, SPH_EUNSTABLE,

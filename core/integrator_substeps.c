@@ -49,14 +49,21 @@ void integrator_substeps_own_forces(struct sim *s)
 }
 
 /* At the step's end: the second outer kick's acceleration, the water's a and the soil's
- * a - af + fbar (its coupling share and the step's reference force, kax until now). */
+ * a - af + fbar (its coupling share and the step's reference force, kax until now); the outer
+ * kick starts from the soil's velocity after the substeps.  A worksharing loop with the
+ * schedule of soil_substep_kick_loops, so each i is read there and written here by the same
+ * thread, in that order. */
 static void split_kick_acceleration(struct sim *s)
 {
-#pragma omp parallel for schedule(static)
+#pragma omp for schedule(static, 64) nowait
     for (long i = 0; i < s->n; i++) {
         const int soil = s->type[i] == SPH_SOIL;
         s->kax[i] = soil ? s->ax[i] - s->afx[i] + s->kax[i] : s->ax[i];
         s->kay[i] = soil ? s->ay[i] - s->afy[i] + s->kay[i] : s->ay[i];
+        if (soil) {
+            s->vxh[i] = s->vx[i];
+            s->vyh[i] = s->vy[i];
+        }
     }
 }
 
@@ -67,19 +74,23 @@ static int soil_substep_drift(struct sim *s, double d)
     const long n = s->n;
     const double half = 0.5 * d, tol = 0.5 * s->par.dx;
     long first_out = -1;
-#pragma omp parallel for schedule(static, 64) reduction(max : first_out)
-    for (long i = 0; i < n; i++) {
-        if (s->type[i] != SPH_SOIL) continue;
-        const double fx = s->afx[i] - s->kax[i], fy = s->afy[i] - s->kay[i];
-        double vhx = s->vx[i] + half * fx, vhy = s->vy[i] + half * fy;
-        double x = s->x[i] + d * vhx, y = s->y[i] + d * vhy;
-        if (boundary_store_drift(s, i, x, y, vhx, vhy, tol) && i > first_out) first_out = i;
-        s->vx[i] = s->vxh[i] + half * fx; /* the stored (reflected) half-step velocity */
-        s->vy[i] = s->vyh[i] + half * fy;
-        s->rhoh[i] = s->rho[i] + half * s->drho[i];
-        s->rho[i] = s->rhoh[i] + half * s->drho[i];
+#pragma omp parallel
+    {
+        /* the stress kick reads no velocity or position: no wait for the drift */
+#pragma omp for schedule(static, 64) reduction(max : first_out) nowait
+        for (long i = 0; i < n; i++) {
+            if (s->type[i] != SPH_SOIL) continue;
+            const double fx = s->afx[i] - s->kax[i], fy = s->afy[i] - s->kay[i];
+            double vhx = s->vx[i] + half * fx, vhy = s->vy[i] + half * fy;
+            double x = s->x[i] + d * vhx, y = s->y[i] + d * vhy;
+            if (boundary_store_drift(s, i, x, y, vhx, vhy, tol) && i > first_out) first_out = i;
+            s->vx[i] = s->vxh[i] + half * fx; /* the stored (reflected) half-step velocity */
+            s->vy[i] = s->vyh[i] + half * fy;
+            s->rhoh[i] = s->rho[i] + half * s->drho[i];
+            s->rho[i] = s->rhoh[i] + half * s->drho[i];
+        }
+        soil_sph_kick_stress_loop(s, half, 1);
     }
-    soil_sph_kick_stress(s, half, 1);
     if (first_out >= 0) {
         long i = first_out;
         return sim_error(s, SPH_EUNSTABLE,
@@ -89,17 +100,26 @@ static int soil_substep_drift(struct sim *s, double d)
     return 0;
 }
 
-/* The second half kick of a soil substep with the new af - fbar. */
-static void soil_substep_kick(struct sim *s, double half)
+/* The second half kick of a soil substep with the new af - fbar: velocity and density, and the
+ * stress (which reads neither), as worksharing loops of the caller's region without a closing
+ * barrier; its particle loop is schedule(static, 64) over [0, n), which a later loop of the
+ * region with the same schedule may rely on. */
+static void soil_substep_kick_loops(struct sim *s, double half)
 {
-#pragma omp parallel for schedule(static, 64)
+#pragma omp for schedule(static, 64) nowait
     for (long i = 0; i < s->n; i++) {
         if (s->type[i] != SPH_SOIL) continue;
         s->vx[i] = s->vxh[i] + half * (s->afx[i] - s->kax[i]);
         s->vy[i] = s->vyh[i] + half * (s->afy[i] - s->kay[i]);
         s->rho[i] = s->rhoh[i] + half * s->drho[i];
     }
-    soil_sph_kick_stress(s, half, 0);
+    soil_sph_kick_stress_loop(s, half, 0);
+}
+
+static void soil_substep_kick(struct sim *s, double half)
+{
+#pragma omp parallel
+    soil_substep_kick_loops(s, half);
 }
 
 int integrator_substeps_soil(struct sim *s, double dt)
@@ -121,13 +141,9 @@ int integrator_substeps_soil(struct sim *s, double dt)
 void integrator_substeps_finish(struct sim *s, double dt)
 {
     const double d = dt / s->par.soil_substeps;
-    soil_substep_kick(s, 0.5 * d);
-    split_kick_acceleration(s);
-    const long n = s->n;
-#pragma omp parallel for schedule(static)
-    for (long i = 0; i < n; i++) /* the outer kick starts from the soil's velocity after the substeps */
-        if (s->type[i] == SPH_SOIL) {
-            s->vxh[i] = s->vx[i];
-            s->vyh[i] = s->vy[i];
-        }
+#pragma omp parallel
+    {
+        soil_substep_kick_loops(s, 0.5 * d);
+        split_kick_acceleration(s);
+    }
 }

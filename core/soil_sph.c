@@ -518,15 +518,21 @@ static void kick_stress_range(const struct sim *s, long b, long e, double half, 
     for (long i = b; i < e; i++) kick_stress_full(&m, a, i, half);
 }
 
-void soil_sph_kick_stress(struct sim *s, double half, int to_half)
+void soil_sph_kick_stress_loop(struct sim *s, double half, int to_half)
 {
     const long n = s->n;
     /* chunks dealt round robin: the soil lies in one part of the cell order */
-#pragma omp parallel for schedule(static, 1)
+#pragma omp for schedule(static, 1) nowait
     for (long b = 0; b < n; b += SOIL_PASS_CHUNK) {
         const long e = n - b > SOIL_PASS_CHUNK ? b + SOIL_PASS_CHUNK : n;
         if (chunk_has_soil(s->type, b, e)) kick_stress_range(s, b, e, half, to_half);
     }
+}
+
+void soil_sph_kick_stress(struct sim *s, double half, int to_half)
+{
+#pragma omp parallel
+    soil_sph_kick_stress_loop(s, half, to_half);
 }
 
 void soil_sph_pressure(struct sim *s)

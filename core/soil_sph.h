@@ -20,6 +20,10 @@ int soil_sph_substep_rates(struct sim *s, double d);
  * corrections (tension cracking, scaling back); with to_half first sigma^{n+1/2} from sigma^n.
  * Also the mean pressure, the accumulated strain and gamma_max.  One vectorised pass. */
 void soil_sph_kick_stress(struct sim *s, double half, int to_half);
+/* soil_sph_kick_stress as a worksharing loop without a closing barrier, for a caller's parallel
+ * region (every thread calls it); it writes only the stress, half-step stress, strain, gamma_max
+ * and p arrays and reads no velocity or position. */
+void soil_sph_kick_stress_loop(struct sim *s, double half, int to_half);
 
 /* Pressure field of the soil particles for output: p = -I1/3 [Pa] (compression positive). */
 void soil_sph_pressure(struct sim *s);
