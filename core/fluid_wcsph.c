@@ -66,8 +66,14 @@ int fluid_wcsph_pack(struct sim *s)
     if (nall > s->pd_cap) {
         long cap = nall + nall / 4 + 64;
         free(s->pd);
+        free(s->pdx);
+        free(s->pdy);
+        free(s->pdsel);
         s->pd = malloc((size_t)cap * sizeof *s->pd);
-        if (!s->pd) {
+        s->pdx = malloc((size_t)cap * sizeof *s->pdx);
+        s->pdy = malloc((size_t)cap * sizeof *s->pdy);
+        s->pdsel = malloc((size_t)cap * sizeof *s->pdsel);
+        if (!s->pd || !s->pdx || !s->pdy || !s->pdsel) {
             s->pd_cap = 0;
             return sim_error(s, SPH_ENOMEM, "fluid_wcsph_pack: out of memory for %ld pair records", cap);
         }
@@ -87,6 +93,9 @@ int fluid_wcsph_pack(struct sim *s)
         d->m = s->mass[j];
         d->type = s->type[j];
         d->idx = (int)j;
+        s->pdx[k] = d->x;
+        s->pdy[k] = d->y;
+        s->pdsel[k] = d->type <= SPH_WALL_REPULSIVE; /* not soil, screens */
         if (d->type == SPH_FLUID) { /* Tait equation of state */
             double p = eos_tait_pressure(d->rho, rho0, b, gam, pb);
             s->p[j] = p;
@@ -233,6 +242,7 @@ struct rate_acc { double ax, ay, drho, xsx, xsy; };
  * fluid_pair_terms (continuity, pressure + AV force, viscous force, XSPH). */
 struct fluid_hits {
     long k[HIT_CHUNK];
+    int ok[HIT_CHUNK]; /* gather_hits' flags of a run of candidates */
     double dx[HIT_CHUNK], dy[HIT_CHUNK], r2[HIT_CHUNK], q[HIT_CHUNK], fw[HIT_CHUNK], w[HIT_CHUNK];
     double vijx[HIT_CHUNK], vijy[HIT_CHUNK], rhoj[HIT_CHUNK], mj[HIT_CHUNK], pr2i[HIT_CHUNK], pr2j[HIT_CHUNK];
     double beta[HIT_CHUNK], isfl[HIT_CHUNK];
@@ -242,17 +252,22 @@ struct fluid_hits {
 
 /* Records of [b, e) within the kernel support of (xi, yi) that water interacts with (fluid,
  * dummy and repulsive walls), excluding r = 0 (the particle itself), appended to the nh hits of
- * h (returns the new count), written without branches so the support test costs no
- * mispredictions.  e - b <= HIT_CHUNK - nh. */
-static inline int gather_hits(const struct pair_data *pd, long b, long e, double xi, double yi, double supp2,
+ * h (returns the new count).  The flags come from a vectorised pass over the records' positions
+ * (s->pdx, pdy, pdsel of fluid_wcsph_pack), the hits are then picked without branches, and only
+ * they get x_ij.  e - b <= HIT_CHUNK - nh. */
+static inline int gather_hits(const struct sim *s, long b, long e, double xi, double yi, double supp2,
                               struct fluid_hits *h, int nh)
 {
-    for (long kk = b; kk < e; kk++) {
-        double ddx = xi - pd[kk].x, ddy = yi - pd[kk].y, r2 = ddx * ddx + ddy * ddy;
-        h->k[nh] = kk;
-        h->dx[nh] = ddx;
-        h->dy[nh] = ddy;
-        nh += (r2 < supp2) & (r2 > 0.0) & (pd[kk].type <= SPH_WALL_REPULSIVE); /* not soil, screens */
+    int *ok = h->ok;
+    neighbour_cells_near(s->pdx + b, s->pdy + b, s->pdsel + b, xi, yi, supp2, e - b, ok);
+    const int n0 = nh;
+    for (long v = 0; v < e - b; v++) {
+        h->k[nh] = b + v;
+        nh += ok[v];
+    }
+    for (int hh = n0; hh < nh; hh++) {
+        h->dx[hh] = xi - s->pdx[h->k[hh]];
+        h->dy[hh] = yi - s->pdy[h->k[hh]];
     }
     return nh;
 }
@@ -407,7 +422,7 @@ static inline __attribute__((always_inline)) void rates_one(struct sim *s, const
             }
             const long room = HIT_CHUNK - nh, ee = e - b > room ? b + room : e;
             nh = vr ? gather_hits_view(vr, b, ee, xi, yi, c->supp2, &h, nh)
-                    : gather_hits(pd, b, ee, xi, yi, c->supp2, &h, nh);
+                    : gather_hits(s, b, ee, xi, yi, c->supp2, &h, nh);
             b = ee;
         }
     }

@@ -5,6 +5,7 @@
 #include <string.h>
 #include <math.h>
 #include "neighbour_cells.h"
+#include "kernel_cubic.h" /* SPH_SIMD_CLONES */
 
 int neighbour_cells_init(struct cell_grid *g, const double lo[2], const double hi[2], double size)
 {
@@ -64,4 +65,14 @@ int neighbour_cells_build(struct cell_grid *g, const double *x, const double *y,
     memcpy(fill, start, (size_t)g->ncell * sizeof *fill);
     for (long i = 0; i < n; i++) g->list[fill[g->cell_of[i]]++] = i;
     return 0;
+}
+
+SPH_SIMD_CLONES
+void neighbour_cells_near(const double *restrict px, const double *restrict py, const int *restrict sel, double ax,
+                          double ay, double supp2, long n, int *restrict ok)
+{
+    for (long v = 0; v < n; v++) {
+        const double ddx = ax - px[v], ddy = ay - py[v], r2 = ddx * ddx + ddy * ddy;
+        ok[v] = (r2 < supp2) & (r2 > 0.0) & (sel[v] != 0);
+    }
 }

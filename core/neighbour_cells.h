@@ -51,4 +51,10 @@ static inline void neighbour_cells_rows_of(const struct cell_grid *g, long k, lo
     for (int dy = -1; dy <= 1; dy++) neighbour_cells_row(g, cc - cy * g->nx, cy, dy, &b[dy + 1], &e[dy + 1]);
 }
 
+/* Which of the n candidates (px[v], py[v]) are within the support of (ax, ay) (r^2 < supp2),
+ * other than the point itself (r > 0), and selected (sel[v] != 0): one flag each in ok, from
+ * plain arrays, so it vectorises (the pair loops' search over a row of records). */
+void neighbour_cells_near(const double *restrict px, const double *restrict py, const int *restrict sel, double ax,
+                          double ay, double supp2, long n, int *restrict ok);
+
 #endif

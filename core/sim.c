@@ -191,6 +191,9 @@ void sim_free_storage(struct sim *s)
     free(s->ghost_flip);
     neighbour_cells_free(&s->grid);
     free(s->pd);
+    free(s->pdx);
+    free(s->pdy);
+    free(s->pdsel);
     free(s->spd);
     free(s->spx);
     free(s->spy);

@@ -110,6 +110,8 @@ struct sim {
 
     struct cell_grid grid;
     struct pair_data *pd;    /* pair records in cell order (fluid_wcsph_pack) */
+    double *pdx, *pdy;       /* their positions, same order (the water loop's search) */
+    int *pdsel;              /* 1: a record water interacts with (fluid or wall), at the pack */
     long pd_cap;
     struct soil_pair_data *spd; /* soil records in the same order (par.soil only) */
     double *spx, *spy;          /* positions of all records, same order (the soil loop's search) */

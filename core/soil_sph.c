@@ -221,18 +221,6 @@ static void soil_pair_terms(const struct soil_ctx *c, int nh, struct soil_hits *
     }
 }
 
-/* Which candidates of [b, e) (n = e - b <= SOIL_HIT_CHUNK) are within the support, r > 0 and
- * selected (sel): one flag each in ok, from plain arrays, so it vectorises. */
-SPH_SIMD_CLONES
-static void soil_near(const double *restrict px, const double *restrict py, const int *restrict sel, double ax,
-                      double ay, double supp2, long n, int *restrict ok)
-{
-    for (long v = 0; v < n; v++) {
-        const double ddx = ax - px[v], ddy = ay - py[v], r2 = ddx * ddx + ddy * ddy;
-        ok[v] = !(r2 >= supp2) & !(r2 <= 0.0) & (sel[v] != 0);
-    }
-}
-
 /* The records of [b, e) (cell order) that soil record a interacts with, appended to the nh hits
  * of h (returns the new count): soil and no-slip wall records within the support, r > 0, in
  * order.  The flags come from a vectorised pass over the records' positions (s->spx, spy), the
@@ -254,7 +242,7 @@ static int soil_select(const struct sim *s, const struct pair_view *vw, const st
         return nh;
     }
     int *ok = h->ok;
-    soil_near(s->spx + b, s->spy + b, s->spsel + b, a->x, a->y, supp2, e - b, ok);
+    neighbour_cells_near(s->spx + b, s->spy + b, s->spsel + b, a->x, a->y, supp2, e - b, ok);
     const int n0 = nh;
     for (long v = 0; v < e - b; v++) {
         h->k[nh] = b + v;
