@@ -237,15 +237,12 @@ struct rate_acc { double ax, ay, drho, xsx, xsy; };
 #define HIT_CHUNK 128
 
 /* The hits of one fluid record, in order: their record numbers, x_ij and the kernel values of
- * kernel_cubic_pairs; what fluid_hit_gather reads of each neighbour (v_ij, rho_j, m_j, the two
- * pressure terms, the wall factor beta, fluid or not, repulsive or not); the pair terms of
- * fluid_pair_terms (continuity, pressure + AV force, viscous force, XSPH). */
+ * kernel_cubic_pairs; repulsive or not; the pair terms of fluid_pair_terms (continuity,
+ * pressure + AV force, viscous force, XSPH). */
 struct fluid_hits {
-    long k[HIT_CHUNK];
+    int k[HIT_CHUNK];
     int ok[HIT_CHUNK]; /* gather_hits' flags of a run of candidates */
     double dx[HIT_CHUNK], dy[HIT_CHUNK], r2[HIT_CHUNK], q[HIT_CHUNK], fw[HIT_CHUNK], w[HIT_CHUNK];
-    double vijx[HIT_CHUNK], vijy[HIT_CHUNK], rhoj[HIT_CHUNK], mj[HIT_CHUNK], pr2i[HIT_CHUNK], pr2j[HIT_CHUNK];
-    double beta[HIT_CHUNK], isfl[HIT_CHUNK];
     int rep[HIT_CHUNK];
     double drho[HIT_CHUNK], fx[HIT_CHUNK], fy[HIT_CHUNK], vx[HIT_CHUNK], vy[HIT_CHUNK], xsx[HIT_CHUNK], xsy[HIT_CHUNK];
 };
@@ -262,7 +259,7 @@ static inline int gather_hits(const struct sim *s, long b, long e, double xi, do
     neighbour_cells_near(s->pdx + b, s->pdy + b, s->pdsel + b, xi, yi, supp2, e - b, ok);
     const int n0 = nh;
     for (long v = 0; v < e - b; v++) {
-        h->k[nh] = b + v;
+        h->k[nh] = (int)(b + v);
         nh += ok[v];
     }
     for (int hh = n0; hh < nh; hh++) {
@@ -287,47 +284,30 @@ static inline int gather_hits_view(const struct pair_vrec *vr, long b, long e, d
     return nh;
 }
 
-/* What fluid record a needs of the neighbour of hit hh (fluid or dummy wall: pressure from
- * fluid_wcsph_wall_pressure, i's pressure term clamped at 0, beta of REF4 Eq. 38). */
-static inline void fluid_hit_gather(const struct sim *s, const struct rate_ctx *c, const struct pair_data *a,
-                                    struct fluid_hits *h, int hh, const int fl)
-{
-    const struct pair_data *q = &s->pd[h->k[hh]];
-    double pr2i = a->pr2, beta = 1.0;
-    if (q->type != SPH_FLUID) { /* dummy wall */
-        pr2i = pr2i > 0.0 ? pr2i : 0.0;
-        if (fl & RATE_VISC) {
-            long j = q->idx;
-            double da = h->dx[hh] * s->wall_nx[j] + h->dy[hh] * s->wall_ny[j] - s->wall_d[j];
-            beta = da > 0.0 ? 1.0 + s->wall_d[j] / da : c->beta_max; /* Eq. 38, REF4 */
-            beta = beta < c->beta_max ? beta : c->beta_max;
-        }
-    }
-    h->vijx[hh] = a->vx - q->vx;
-    h->vijy[hh] = a->vy - q->vy;
-    h->rhoj[hh] = q->rho;
-    h->mj[hh] = q->m;
-    h->pr2i[hh] = pr2i;
-    h->pr2j[hh] = q->pr2;
-    h->beta[hh] = beta;
-    h->isfl[hh] = q->type == SPH_FLUID;
-    h->rep[hh] = q->type == SPH_WALL_REPULSIVE;
-}
-
-/* The pair terms (REF1, REF2 Eq. 8, XSPH) of the hits from the gathered values, on plain arrays
- * so they vectorise; fl is a constant where it is inlined.  AV only for approaching pairs:
- * phi = 0 when v_ij . x_ij >= 0 (no branch), and one division. */
-static inline __attribute__((always_inline)) void fluid_terms_loop(const struct rate_ctx *c, double rhoi, int nh,
+/* The pair terms (REF1, REF2 Eq. 8, XSPH) of the hits of fluid record a, on plain arrays so they
+ * vectorise (the neighbours' records read with gathers); fl is a constant where it is inlined.
+ * A dummy wall neighbour has its pressure from fluid_wcsph_wall_pressure, a's pressure term
+ * clamped at 0 and, for the viscous term, v_ij scaled by beta (REF4 Eq. 38).  AV only for
+ * approaching pairs: phi = 0 when v_ij . x_ij >= 0 (no branch), and one division. */
+static inline __attribute__((always_inline)) void fluid_terms_loop(const struct sim *s, const struct rate_ctx *c,
+                                                                   const struct pair_data *a, int nh,
                                                                    struct fluid_hits *h, const int fl)
 {
+    const struct pair_data *pd = s->pd;
+    const double *wnx = s->wall_nx, *wny = s->wall_ny, *wd = s->wall_d;
     const double hh_av = c->h, eta2 = c->eta2, alpha_c0 = c->alpha_c0, beta_av = c->beta_av, nu = c->nu;
+    const double beta_max = c->beta_max, rhoi = a->rho, vxi = a->vx, vyi = a->vy;
+    const double pr2a = a->pr2, pr2w = pr2a > 0.0 ? pr2a : 0.0;
 #pragma omp simd
     for (int hh = 0; hh < nh; hh++) {
+        const struct pair_data *q = &pd[h->k[hh]];
+        const int fluid = q->type == SPH_FLUID;
         const double dx = h->dx[hh], dy = h->dy[hh], r2 = h->r2[hh], fw = h->fw[hh];
-        const double vijx = h->vijx[hh], vijy = h->vijy[hh], rhoj = h->rhoj[hh], mj = h->mj[hh];
+        const double vijx = vxi - q->vx, vijy = vyi - q->vy, rhoj = q->rho, mj = q->m;
         const double vdotr = vijx * dx + vijy * dy;
+        h->rep[hh] = q->type == SPH_WALL_REPULSIVE;
         if (fl & RATE_CONT) h->drho[hh] = mj * vdotr * fw;
-        double f = h->pr2i[hh] + h->pr2j[hh];
+        double f = (fluid ? pr2a : pr2w) + q->pr2;
         if (fl & RATE_AV) {
             double rbar = 0.5 * (rhoi + rhoj);
             double phi_rbar = hh_av * (vdotr < 0.0 ? vdotr : 0.0) / ((r2 + eta2) * rbar); /* phi / rho_bar */
@@ -336,24 +316,32 @@ static inline __attribute__((always_inline)) void fluid_terms_loop(const struct 
         h->fx[hh] = mj * f * fw * dx;
         h->fy[hh] = mj * f * fw * dy;
         if (fl & RATE_VISC) { /* mu = rho nu, REF2 Eq. 8 */
-            double v = mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * r2 * fw / (r2 + eta2) * h->beta[hh];
+            double beta = 1.0;
+            if (!fluid) { /* Eq. 38, REF4 */
+                const long j = q->idx;
+                double da = dx * wnx[j] + dy * wny[j] - wd[j];
+                beta = da > 0.0 ? 1.0 + wd[j] / da : beta_max;
+                beta = beta < beta_max ? beta : beta_max;
+            }
+            double v = mj * nu * (rhoi + rhoj) / (rhoi * rhoj) * r2 * fw / (r2 + eta2) * beta;
             h->vx[hh] = v * vijx;
             h->vy[hh] = v * vijy;
         }
         if (fl & RATE_XSPH) { /* fluid neighbours only: 0 for walls (subtracting 0 is exact) */
             double w = h->w[hh] * mj / (0.5 * (rhoi + rhoj));
-            h->xsx[hh] = h->isfl[hh] != 0.0 ? w * vijx : 0.0;
-            h->xsy[hh] = h->isfl[hh] != 0.0 ? w * vijy : 0.0;
+            h->xsx[hh] = fluid ? w * vijx : 0.0;
+            h->xsy[hh] = fluid ? w * vijy : 0.0;
         }
     }
 }
 
 /* fluid_terms_loop with the flags as constants (4 hits per AVX2 instruction). */
 SPH_SIMD_CLONES
-static void fluid_pair_terms(const struct rate_ctx *c, double rhoi, int nh, struct fluid_hits *h, int fl)
+static void fluid_pair_terms(const struct sim *s, const struct rate_ctx *c, const struct pair_data *a, int nh,
+                             struct fluid_hits *h, int fl)
 {
     switch (fl & (RATE_CONT | RATE_AV | RATE_VISC | RATE_XSPH)) {
-#define TERMS_CASE(F) case F: fluid_terms_loop(c, rhoi, nh, h, F); break;
+#define TERMS_CASE(F) case F: fluid_terms_loop(s, c, a, nh, h, F); break;
     TERMS_CASE(0) TERMS_CASE(1) TERMS_CASE(2) TERMS_CASE(3) TERMS_CASE(4) TERMS_CASE(5) TERMS_CASE(6)
     TERMS_CASE(7) TERMS_CASE(8) TERMS_CASE(9) TERMS_CASE(10) TERMS_CASE(11) TERMS_CASE(12) TERMS_CASE(13)
     TERMS_CASE(14) TERMS_CASE(15)
@@ -368,12 +356,9 @@ static inline __attribute__((always_inline)) void fluid_hits_sum(struct sim *s, 
                                                                  int nh, struct rate_acc *acc, const int fl)
 {
     kernel_cubic_pairs(&c->k, nh, h->dx, h->dy, h->r2, h->q, h->fw, (fl & RATE_XSPH) ? h->w : NULL);
+    fluid_pair_terms(s, c, a, nh, h, fl);
     int nrep = 0;
-    for (int hh = 0; hh < nh; hh++) {
-        fluid_hit_gather(s, c, a, h, hh, fl);
-        nrep += h->rep[hh];
-    }
-    fluid_pair_terms(c, a->rho, nh, h, fl);
+    for (int hh = 0; hh < nh; hh++) nrep += h->rep[hh];
     struct rate_acc l = *acc;
     for (int hh = 0; hh < nh; hh++) {
         if (nrep && h->rep[hh]) { /* repulsive wall particle (scenes with none skip the test) */
