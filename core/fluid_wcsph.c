@@ -236,56 +236,49 @@ struct rate_acc { double ax, ay, drho, xsx, xsy; };
 
 #define HIT_CHUNK 128
 
-/* The hits of one fluid record, in order: their record numbers, x_ij and the kernel values of
- * kernel_cubic_pairs; repulsive or not; the pair terms of fluid_pair_terms (continuity,
- * pressure + AV force, viscous force, XSPH). */
+/* The hits of one fluid record, in order: their record numbers; repulsive or not; the pair
+ * terms of fluid_pair_terms (continuity, pressure + AV force, viscous force, XSPH). */
 struct fluid_hits {
     int k[HIT_CHUNK];
     int ok[HIT_CHUNK]; /* gather_hits' flags of a run of candidates */
-    double dx[HIT_CHUNK], dy[HIT_CHUNK], r2[HIT_CHUNK], q[HIT_CHUNK], fw[HIT_CHUNK], w[HIT_CHUNK];
     int rep[HIT_CHUNK];
     double drho[HIT_CHUNK], fx[HIT_CHUNK], fy[HIT_CHUNK], vx[HIT_CHUNK], vy[HIT_CHUNK], xsx[HIT_CHUNK], xsy[HIT_CHUNK];
 };
 
 /* Records of [b, e) within the kernel support of (xi, yi) that water interacts with (fluid,
- * dummy and repulsive walls), excluding r = 0 (the particle itself), appended to the nh hits of
- * h (returns the new count).  The flags come from a vectorised pass over the records' positions
- * (s->pdx, pdy, pdsel of fluid_wcsph_pack), the hits are then picked without branches, and only
- * they get x_ij.  e - b <= HIT_CHUNK - nh. */
+ * dummy and repulsive walls), excluding r = 0 (the particle itself): their numbers appended to
+ * the nh hits of h (returns the new count).  The flags come from a vectorised pass over the
+ * records' positions (s->pdx, pdy, pdsel of fluid_wcsph_pack), the hits are then picked without
+ * branches.  e - b <= HIT_CHUNK - nh. */
 static inline int gather_hits(const struct sim *s, long b, long e, double xi, double yi, double supp2,
                               struct fluid_hits *h, int nh)
 {
     int *ok = h->ok;
     neighbour_cells_near(s->pdx + b, s->pdy + b, s->pdsel + b, xi, yi, supp2, e - b, ok);
-    const int n0 = nh;
     for (long v = 0; v < e - b; v++) {
         h->k[nh] = (int)(b + v);
         nh += ok[v];
-    }
-    for (int hh = n0; hh < nh; hh++) {
-        h->dx[hh] = xi - s->pdx[h->k[hh]];
-        h->dy[hh] = yi - s->pdy[h->k[hh]];
     }
     return nh;
 }
 
 /* The same over the view records [b, e) (only water and wall records, positions copied in
- * record order; their numbers). */
+ * record order from the pack, so the same as s->pdx, pdy; their numbers). */
 static inline int gather_hits_view(const struct pair_vrec *vr, long b, long e, double xi, double yi, double supp2,
                                    struct fluid_hits *h, int nh)
 {
     for (long kk = b; kk < e; kk++) {
         double ddx = xi - vr[kk].x, ddy = yi - vr[kk].y, r2 = ddx * ddx + ddy * ddy;
         h->k[nh] = vr[kk].k;
-        h->dx[nh] = ddx;
-        h->dy[nh] = ddy;
         nh += (r2 < supp2) & (r2 > 0.0);
     }
     return nh;
 }
 
 /* The pair terms (REF1, REF2 Eq. 8, XSPH) of the hits of fluid record a, on plain arrays so they
- * vectorise (the neighbours' records read with gathers); fl is a constant where it is inlined.
+ * vectorise (the neighbours' records and positions read with gathers); fl is a constant where it
+ * is inlined.  x_ij, r and the kernel values (one square root, one division) are computed here
+ * as kernel_cubic_pairs does, the same IEEE operations, so the same values.
  * A dummy wall neighbour has its pressure from fluid_wcsph_wall_pressure, a's pressure term
  * clamped at 0 and, for the viscous term, v_ij scaled by beta (REF4 Eq. 38).  AV only for
  * approaching pairs: phi = 0 when v_ij . x_ij >= 0 (no branch), and one division. */
@@ -294,15 +287,20 @@ static inline __attribute__((always_inline)) void fluid_terms_loop(const struct 
                                                                    struct fluid_hits *h, const int fl)
 {
     const struct pair_data *pd = s->pd;
+    const struct kernel_cubic kc = c->k;
+    const double *pdx = s->pdx, *pdy = s->pdy, xi = a->x, yi = a->y;
     const double *wnx = s->wall_nx, *wny = s->wall_ny, *wd = s->wall_d;
     const double hh_av = c->h, eta2 = c->eta2, alpha_c0 = c->alpha_c0, beta_av = c->beta_av, nu = c->nu;
     const double beta_max = c->beta_max, rhoi = a->rho, vxi = a->vx, vyi = a->vy;
     const double pr2a = a->pr2, pr2w = pr2a > 0.0 ? pr2a : 0.0;
 #pragma omp simd
     for (int hh = 0; hh < nh; hh++) {
-        const struct pair_data *q = &pd[h->k[hh]];
+        const int kk = h->k[hh];
+        const struct pair_data *q = &pd[kk];
         const int fluid = q->type == SPH_FLUID;
-        const double dx = h->dx[hh], dy = h->dy[hh], r2 = h->r2[hh], fw = h->fw[hh];
+        const double dx = xi - pdx[kk], dy = yi - pdy[kk]; /* x_ij */
+        const double r2 = dx * dx + dy * dy, r = sqrt(r2), qh = r * kc.inv_h;
+        const double fw = kernel_cubic_pair_fw(&kc, qh, 1.0 / r); /* dW/dr / r */
         const double vijx = vxi - q->vx, vijy = vyi - q->vy, rhoj = q->rho, mj = q->m;
         const double vdotr = vijx * dx + vijy * dy;
         h->rep[hh] = q->type == SPH_WALL_REPULSIVE;
@@ -328,7 +326,7 @@ static inline __attribute__((always_inline)) void fluid_terms_loop(const struct 
             h->vy[hh] = v * vijy;
         }
         if (fl & RATE_XSPH) { /* fluid neighbours only: 0 for walls (subtracting 0 is exact) */
-            double w = h->w[hh] * mj / (0.5 * (rhoi + rhoj));
+            double w = kernel_cubic_pair_w(&kc, qh) * mj / (0.5 * (rhoi + rhoj));
             h->xsx[hh] = fluid ? w * vijx : 0.0;
             h->xsy[hh] = fluid ? w * vijy : 0.0;
         }
@@ -355,14 +353,14 @@ static inline __attribute__((always_inline)) void fluid_hits_sum(struct sim *s, 
                                                                  const struct pair_data *a, struct fluid_hits *h,
                                                                  int nh, struct rate_acc *acc, const int fl)
 {
-    kernel_cubic_pairs(&c->k, nh, h->dx, h->dy, h->r2, h->q, h->fw, (fl & RATE_XSPH) ? h->w : NULL);
     fluid_pair_terms(s, c, a, nh, h, fl);
     int nrep = 0;
     for (int hh = 0; hh < nh; hh++) nrep += h->rep[hh];
     struct rate_acc l = *acc;
     for (int hh = 0; hh < nh; hh++) {
         if (nrep && h->rep[hh]) { /* repulsive wall particle (scenes with none skip the test) */
-            repulsive_pair(c, h->dx[hh], h->dy[hh], h->r2[hh], &l.ax, &l.ay);
+            const double dx = a->x - s->pdx[h->k[hh]], dy = a->y - s->pdy[h->k[hh]];
+            repulsive_pair(c, dx, dy, dx * dx + dy * dy, &l.ax, &l.ay);
             continue;
         }
         if (fl & RATE_CONT) l.drho += h->drho[hh];
