@@ -116,9 +116,12 @@ static int soil_pack(struct sim *s, int with_as)
         s->spx[k] = d->x;
         s->spy[k] = d->y;
         s->spsel[k] = d->type == SPH_SOIL || d->type == SPH_WALL;
-        if (d->type != SPH_SOIL) continue;
-        long j = d->idx;
         struct soil_pair_data *o = &s->spd[k];
+        if (d->type != SPH_SOIL) { /* read by soil_hits_gather, then replaced for walls */
+            *o = (struct soil_pair_data){ 0 };
+            continue;
+        }
+        long j = d->idx;
         double ir2 = 1.0 / (d->rho * d->rho);
         o->sxx = s->sxx[j] * ir2;
         o->syy = s->syy[j] * ir2;
@@ -141,11 +144,11 @@ static int soil_pack(struct sim *s, int with_as)
 #define SOIL_HIT_CHUNK 128
 
 /* The neighbours of one soil record, in order: their record numbers, x_ij, r^2, q = r/h,
- * dW/dr / r (kernel_cubic_pairs); what soil_hit_gather reads of each neighbour (v_j - v_i,
+ * dW/dr / r (kernel_cubic_pairs); what soil_hits_gather reads of each neighbour (v_j - v_i,
  * V_j = m_j/rho_j, m_j, the stress sum t of the momentum equation, 2 rho_bar); then the pair
  * terms of soil_pair_terms: the velocity-gradient and continuity terms and the force. */
 struct soil_hits {
-    long k[SOIL_HIT_CHUNK];
+    int k[SOIL_HIT_CHUNK];
     int ok[SOIL_HIT_CHUNK]; /* soil_select's flags of a run of candidates */
     double dx[SOIL_HIT_CHUNK], dy[SOIL_HIT_CHUNK], r2[SOIL_HIT_CHUNK], q[SOIL_HIT_CHUNK], fw[SOIL_HIT_CHUNK];
     double vjix[SOIL_HIT_CHUNK], vjiy[SOIL_HIT_CHUNK], volj[SOIL_HIT_CHUNK], mj[SOIL_HIT_CHUNK];
@@ -154,44 +157,71 @@ struct soil_hits {
     double drho[SOIL_HIT_CHUNK], fx[SOIL_HIT_CHUNK], fy[SOIL_HIT_CHUNK];
 };
 
-/* What soil record a needs of the neighbour of hit hh (soil, or a no-slip dummy wall that
- * takes a's stress and density and the extrapolated velocity), into the hit's arrays; the
- * artificial stress (a pow) only where either side has R. */
-static inline void soil_hit_gather(const struct sim *s, const struct soil_ctx *c, const struct pair_data *a,
-                                   const struct soil_pair_data *si, struct soil_hits *h, int hh)
+/* What soil record a needs of its nh hits, into the hits' arrays, as for soil neighbours: on
+ * plain arrays, the records read with gathers, so it vectorises.  Returns the number of wall
+ * hits, which soil_hits_walls then redoes.  The artificial stress is not in t here:
+ * soil_hits_artificial_stress adds it (a pow) where either side has R. */
+SPH_SIMD_CLONES
+static int soil_hits_gather(const struct sim *s, long ka, int nh, struct soil_hits *h)
 {
-    const struct pair_data *q = &s->pd[h->k[hh]];
-    const struct soil_pair_data *sj = &s->spd[h->k[hh]];
-    double vjx = q->vx, vjy = q->vy, volj, rhoj;
-    if (q->type == SPH_WALL) { /* dummy wall: the soil particle's stress, extrapolated velocity */
+    const struct pair_data *pd = s->pd, *a = &pd[ka];
+    const struct soil_pair_data *spd = s->spd, *si = &spd[ka];
+    const double avx = a->vx, avy = a->vy, arho = a->rho, sixx = si->sxx, siyy = si->syy, sixy = si->sxy;
+    int nwall = 0;
+#pragma omp simd reduction(+ : nwall)
+    for (int hh = 0; hh < nh; hh++) {
+        const int kk = h->k[hh];
+        const struct pair_data *q = &pd[kk];
+        const struct soil_pair_data *sj = &spd[kk]; /* soil_pack fills every record */
+        nwall += q->type == SPH_WALL;
+        h->vjix[hh] = q->vx - avx; /* v_j - v_i */
+        h->vjiy[hh] = q->vy - avy;
+        h->volj[hh] = sj->vol;
+        h->mj[hh] = q->m;
+        h->txx[hh] = sixx + sj->sxx;
+        h->tyy[hh] = siyy + sj->syy;
+        h->txy[hh] = sixy + sj->sxy;
+        h->rsum[hh] = arho + q->rho; /* 2 rho_bar */
+    }
+    return nwall;
+}
+
+/* The hits of soil record a that are no-slip dummy walls: the wall takes a's stress and density
+ * and the extrapolated velocity v_j = v_i - beta (v_i - v_wall) (REF1 Eq. 38). */
+static void soil_hits_walls(const struct sim *s, const struct soil_ctx *c, const struct pair_data *a,
+                            const struct soil_pair_data *si, int nh, struct soil_hits *h)
+{
+    for (int hh = 0; hh < nh; hh++) {
+        const struct pair_data *q = &s->pd[h->k[hh]];
+        if (q->type != SPH_WALL) continue;
         long j = q->idx;
         double da = h->dx[hh] * s->wall_nx[j] + h->dy[hh] * s->wall_ny[j] - s->wall_d[j];
         double beta = da > 0.0 ? 1.0 + s->wall_d[j] / da : c->beta_max; /* Eq. 38, REF1 */
         beta = beta < c->beta_max ? beta : c->beta_max;
-        vjx = a->vx - beta * (a->vx - q->vx);
-        vjy = a->vy - beta * (a->vy - q->vy);
-        sj = si;
-        volj = q->m / a->rho;  /* the wall takes the soil particle's density */
-        rhoj = a->rho;
-    } else {
-        volj = sj->vol;
-        rhoj = q->rho;
+        double vjx = a->vx - beta * (a->vx - q->vx), vjy = a->vy - beta * (a->vy - q->vy);
+        h->vjix[hh] = vjx - a->vx;
+        h->vjiy[hh] = vjy - a->vy;
+        h->volj[hh] = q->m / a->rho;
+        h->txx[hh] = si->sxx + si->sxx;
+        h->tyy[hh] = si->syy + si->syy;
+        h->txy[hh] = si->sxy + si->sxy;
+        h->rsum[hh] = a->rho + a->rho;
     }
-    h->vjix[hh] = vjx - a->vx; /* v_j - v_i */
-    h->vjiy[hh] = vjy - a->vy;
-    h->volj[hh] = volj;
-    h->mj[hh] = q->m;
-    double txx = si->sxx + sj->sxx, tyy = si->syy + sj->syy, txy = si->sxy + sj->sxy;
-    if (si->has_r || sj->has_r) { /* REF3 Eq. 4.5 */
+}
+
+/* The artificial stress term of the hits where either side has R (REF3 Eq. 4.5), added to t. */
+static void soil_hits_artificial_stress(const struct sim *s, const struct soil_ctx *c,
+                                        const struct soil_pair_data *si, int nh, struct soil_hits *h)
+{
+    for (int hh = 0; hh < nh; hh++) {
+        const struct pair_data *q = &s->pd[h->k[hh]];
+        const struct soil_pair_data *sj = q->type == SPH_WALL ? si : &s->spd[h->k[hh]];
+        if (!si->has_r && !sj->has_r) continue;
         double fn = pow(kernel_cubic_pair_w(&c->k, h->q[hh]) * c->inv_wdx, c->as_n);
-        txx += fn * (si->rxx + sj->rxx);
-        tyy += fn * (si->ryy + sj->ryy);
-        txy += fn * (si->rxy + sj->rxy);
+        h->txx[hh] += fn * (si->rxx + sj->rxx);
+        h->tyy[hh] += fn * (si->ryy + sj->ryy);
+        h->txy[hh] += fn * (si->rxy + sj->rxy);
     }
-    h->txx[hh] = txx;
-    h->tyy[hh] = tyy;
-    h->txy[hh] = txy;
-    h->rsum[hh] = a->rho + rhoj; /* 2 rho_bar */
 }
 
 /* The pair terms of the hits from the gathered values, on plain arrays, so it vectorises (4
@@ -245,7 +275,7 @@ static int soil_select(const struct sim *s, const struct pair_view *vw, const st
     neighbour_cells_near(s->spx + b, s->spy + b, s->spsel + b, a->x, a->y, supp2, e - b, ok);
     const int n0 = nh;
     for (long v = 0; v < e - b; v++) {
-        h->k[nh] = b + v;
+        h->k[nh] = (int)(b + v);
         nh += ok[v];
     }
     for (int hh = n0; hh < nh; hh++) {
@@ -261,7 +291,8 @@ static void soil_hits_sum(const struct sim *s, const struct soil_ctx *c, const s
                           const struct soil_pair_data *si, struct soil_hits *h, int nh, struct soil_acc *acc)
 {
     kernel_cubic_pairs(&c->k, nh, h->dx, h->dy, h->r2, h->q, h->fw, NULL);
-    for (int hh = 0; hh < nh; hh++) soil_hit_gather(s, c, a, si, h, hh);
+    if (soil_hits_gather(s, a - s->pd, nh, h)) soil_hits_walls(s, c, a, si, nh, h);
+    if (c->as_eps > 0.0) soil_hits_artificial_stress(s, c, si, nh, h); /* else no record has R */
     soil_pair_terms(c, nh, h);
     struct soil_acc l = *acc;
     for (int hh = 0; hh < nh; hh++) {
