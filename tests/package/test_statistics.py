@@ -74,5 +74,7 @@ def test_welch_difference_and_verdicts():
     exact = welch_difference([1.0, 1.0], [1.5, 1.5])
     assert (exact["lo"], exact["hi"], exact["verdict"]) == (0.5, 0.5, "higher")
     assert welch_difference([1.0, 1.0], [1.0, 1.0])["verdict"] == "not resolved"
+    same = welch_difference([0.005 - 1e-17] * 3, [0.005] * 3)     # equal but for round-off
+    assert (same["diff"], same["verdict"]) == (0.0, "not resolved")
     assert [verdict(0.1, 0.2), verdict(-0.2, -0.1), verdict(-0.1, 0.1), verdict(0.0, 0.1)] == [
         "higher", "lower", "not resolved", "not resolved"]

@@ -70,7 +70,9 @@ def welch_difference(a, b, confidence: float = CONFIDENCE) -> dict:
         return out
     qa, qb = va.var(ddof=1) / va.size, vb.var(ddof=1) / vb.size
     se = math.sqrt(qa + qb)
-    if se == 0.0:   # every member of both cases equal: the difference is exact
+    if se == 0.0:   # every member of both cases equal: the difference is exact, 0 to round-off
+        if abs(out["diff"]) <= 1e-9 * max(abs(float(va.mean())), abs(float(vb.mean())), 1e-300):
+            out["diff"] = 0.0
         out.update(lo=out["diff"], hi=out["diff"], dof=float("inf"))
     else:
         dof = (qa + qb) ** 2 / (qa * qa / (va.size - 1) + qb * qb / (vb.size - 1))
