@@ -14,15 +14,17 @@ from scoursph.measure.scour import scour_dataset
 from .reference import CONFIG
 
 
-def run_case(out: Path, name: str, case: str, args=(), timeout: float = 2400):
-    """Case ``case`` run into out/name with the extra CLI ``args``; its scour dataset."""
+def run_case(out: Path, name: str, case: str, args=(), timeout: float = 2400, surface: str = "particle_top"):
+    """Case ``case`` run into out/name with the extra CLI ``args``; its scour dataset, SD and SW
+    read from ``surface`` (scour.scour_dataset; the modules' tolerances are argued for the
+    particle_top surface's steps of dx)."""
     log = out / f"{name}.log"
     with open(log, "w") as f:
         r = subprocess.run([sys.executable, "-m", "scoursph", "run", str(CONFIG / "scour" / f"{case}.yaml"),
                             "--out", str(out / name), "--threads", "1", *args], stdout=f, stderr=subprocess.STDOUT,
                            env=dict(os.environ, OMP_NUM_THREADS="1"), stdin=subprocess.DEVNULL, timeout=timeout)
     assert r.returncode == 0, log.read_text()[-2000:]
-    return scour_dataset(out / name / f"scour_{case}.h5")
+    return scour_dataset(out / name / f"scour_{case}.h5", surface=surface)
 
 
 def run_cases(out: Path, runs: dict, timeout: float = 2400) -> dict:
