@@ -152,7 +152,8 @@ sm = types.SimpleNamespace(
     input=types.SimpleNamespace(h5={str(tmp_path / 'dam_break.h5')!r}, summary={str(_summary(tmp_path / 's.json'))!r},
                                 keys=lambda: ["h5", "summary"]),
     output=types.SimpleNamespace(nc={str(tmp_path / 'measure.nc')!r}),
-    params=types.SimpleNamespace(values={{}}, measure={{"quantity": "dam_break_front", "reference": {str(ref)!r}}}),
+    params=types.SimpleNamespace(values={{}}, measure={{"quantity": "dam_break_front", "reference": {str(ref)!r}}},
+                                 member={{"case": "c", "member": 0, "seed": None, "startup_offset": 0.0}}),
     wildcards=types.SimpleNamespace(case="c"), config={{"study": {{"name": "t"}}}})
 runpy.run_path({str(REPO / 'workflow' / 'scripts' / 'measure.py')!r}, init_globals={{"snakemake": sm}})
 """)
